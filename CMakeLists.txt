@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.25)
+project(uvms VERSION 0.1.0 DESCRIPTION "Underwater vehicle-manipulator simulation and resolved acceleration control" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(UVMS_BUILD_APP "Build the uvms command-line tool" ON)
+option(UVMS_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(UVMS_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+# -march=native is part of the library's interface: Eigen's fixed-size types in the public
+# structs must have the same alignment in the library and in every program that uses it.
+option(UVMS_NATIVE "Compile for this machine's CPU (exported to consumers)" ON)
+
+include(GNUInstallDirs)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+# ---- embedded built-in models ---------------------------------------------------------------
+file(GLOB UVMS_BUILTIN_MODELS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/*.yaml)
+set(UVMS_EMBEDDED_ENTRIES "")
+foreach(model_file IN LISTS UVMS_BUILTIN_MODELS)
+  get_filename_component(model_name ${model_file} NAME_WE)
+  file(READ ${model_file} model_text)
+  string(APPEND UVMS_EMBEDDED_ENTRIES "    {\"${model_name}\", R\"uvms_embedded(${model_text})uvms_embedded\"},\n")
+endforeach()
+configure_file(cmake/embedded_models.cpp.in ${PROJECT_BINARY_DIR}/generated/embedded_models.cpp @ONLY)
+
+# ---- library --------------------------------------------------------------------------------
+file(GLOB_RECURSE UVMS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+add_library(uvms ${UVMS_SOURCES} ${PROJECT_BINARY_DIR}/generated/embedded_models.cpp)
+add_library(uvms::uvms ALIAS uvms)
+target_include_directories(uvms PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(uvms PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_features(uvms PUBLIC cxx_std_20)
+target_compile_options(uvms PRIVATE -Wall -Wextra -Wpedantic)
+if(UVMS_NATIVE)
+  target_compile_options(uvms PUBLIC -march=native)
+endif()
+set_target_properties(uvms PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# ---- command-line tool ----------------------------------------------------------------------
+if(UVMS_BUILD_APP)
+  find_package(CLI11 REQUIRED)
+  file(GLOB UVMS_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/*.cpp)
+  add_executable(uvms_app ${UVMS_APP_SOURCES})
+  set_target_properties(uvms_app PROPERTIES OUTPUT_NAME uvms)
+  target_link_libraries(uvms_app PRIVATE uvms::uvms CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_compile_options(uvms_app PRIVATE -Wall -Wextra -Wpedantic)
+  install(TARGETS uvms_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+# ---- install and package config -------------------------------------------------------------
+include(CMakePackageConfigHelpers)
+install(TARGETS uvms EXPORT uvmsTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/uvms DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY models DESTINATION ${CMAKE_INSTALL_DATADIR}/uvms)
+install(EXPORT uvmsTargets NAMESPACE uvms:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uvms)
+configure_package_config_file(cmake/uvmsConfig.cmake.in ${PROJECT_BINARY_DIR}/uvmsConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uvms)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/uvmsConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/uvmsConfig.cmake ${PROJECT_BINARY_DIR}/uvmsConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uvms)
+
+# ---- tests and benchmarks -------------------------------------------------------------------
+if(UVMS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(UVMS_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

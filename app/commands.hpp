@@ -1,0 +1,25 @@
+#pragma once
+/// \file
+/// The subcommands of the `uvms` tool (design §8), one file each; main.cpp registers them.
+/// Each command reads its inputs, throws uvms::InputError for bad input and other exceptions for
+/// other failures, and writes its report to standard output.
+
+namespace CLI {
+class App;
+}  // namespace CLI
+
+namespace uvms::app {
+
+/// `uvms model check [MODEL] [--json]` (model_check.cpp): loads and validates a model file or a
+/// built-in model and prints its derived quantities: masses, volumes, buoyancy, thrusters, joint
+/// axes and limits, and the end-tip positions, centres of mass and buoyancy and the trim in the
+/// model's reference configuration.
+void add_model_check(CLI::App& app);
+
+/// `uvms dynamics MODEL --state STATE.json [--u U.json] [--no-added-mass] [--no-drag]
+/// [--no-gravity] [--no-buoyancy]` (dynamics_command.cpp): prints, as JSON, eq. 13's M and bias
+/// N ζ + f_D, ζ̇ for the given u, the momentum s with eq. 8's C and D, the external wrench,
+/// the kinetic energy, the drag power and the end-tip poses at one state.
+void add_dynamics(CLI::App& app);
+
+}  // namespace uvms::app

@@ -1,0 +1,42 @@
+// The `uvms` command-line tool (design §8): builds the CLI11 app, registers the subcommands and
+// turns every failure into one message on standard error and an exit code.
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "commands.hpp"
+#include "uvms/model/error.hpp"
+
+namespace {
+
+constexpr const char* kVersion = "0.1.0";  // keep equal to project(VERSION) in CMakeLists.txt
+
+// exit codes: 0 success, 1 any other failure, 2 bad input; CLI11's own codes for bad arguments
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Underwater vehicle-manipulator system simulation (Bin Ambar, Sagara & Takemura 2015)",
+      "uvms"};
+  app.set_version_flag("--version", kVersion);
+  app.require_subcommand(1);
+  uvms::app::add_model_check(app);
+  uvms::app::add_dynamics(app);
+
+  // the subcommands run inside parse(), so their exceptions arrive here too
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const uvms::InputError& e) {
+    std::cerr << "uvms: error: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "uvms: error: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  return 0;
+}

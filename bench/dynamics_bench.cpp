@@ -1,0 +1,211 @@
+// Speed of the plant's step functions on the default model (12 DOF) with full hydrodynamics.
+// Run: build/bench/uvms_bench (see bench/README.md).
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <vector>
+
+#include "uvms/dynamics/forward_dynamics.hpp"
+#include "uvms/dynamics/inverse_dynamics.hpp"
+#include "uvms/dynamics/mass_matrix.hpp"
+#include "uvms/dynamics/tree_cholesky.hpp"
+#include "uvms/hydrodynamics/external_forces.hpp"
+#include "uvms/io/model_io.hpp"
+#include "uvms/kinematics/kinematics.hpp"
+#include "uvms/momentum/momentum.hpp"
+#include "uvms/simulation/integrator.hpp"
+
+namespace {
+
+// 64 random states of the default robot, cycled so that no result can be cached
+struct Fixture {
+  uvms::Model model = uvms::default_model();
+  uvms::Data data{model};
+  uvms::Rk4Workspace work{model};
+  std::vector<uvms::State> states;
+  std::vector<Eigen::VectorXd> inputs;
+
+  Fixture() {
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<double> U(-1.0, 1.0);
+    for (int n = 0; n < 64; ++n) {
+      uvms::State s(model);
+      s.r0 = 0.5 * uvms::Vec3(U(rng), U(rng), U(rng));
+      s.q0 = Eigen::Quaterniond(1.0, 0.2 * U(rng), 0.2 * U(rng), 0.2 * U(rng)).normalized();
+      for (int j = 0; j < model.njoints(); ++j) s.phi[j] = 3.0 * U(rng);
+      for (int k = 0; k < model.nv(); ++k) s.zeta[k] = (k < 6 ? 0.2 : 1.0) * U(rng);
+      states.push_back(s);
+      Eigen::VectorXd u(model.nv());
+      for (int k = 0; k < model.nv(); ++k) u[k] = (k < 6 ? 10.0 : 1.0) * U(rng);
+      inputs.push_back(u);
+    }
+  }
+};
+
+Fixture& fixture() {
+  static Fixture f;
+  return f;
+}
+
+void BM_InverseDynamics(benchmark::State& st) {
+  Fixture& f = fixture();
+  const Eigen::VectorXd zeta_dot = Eigen::VectorXd::Constant(f.model.nv(), 0.1);
+  size_t n = 0;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(
+        uvms::inverse_dynamics(f.model, f.data, f.states[n++ % 64], zeta_dot).data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_InverseDynamics);
+
+// kinematics, body inertias and the composite-inertia pass: M(q) from a state
+void BM_MassMatrix(benchmark::State& st) {
+  Fixture& f = fixture();
+  size_t n = 0;
+  for (auto _ : st) {
+    uvms::forward_kinematics(f.model, f.data, f.states[n++ % 64]);
+    uvms::body_inertias(f.model, f.data);
+    benchmark::DoNotOptimize(uvms::mass_matrix(f.model, f.data).data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_MassMatrix);
+
+void BM_ForwardDynamics(benchmark::State& st) {
+  Fixture& f = fixture();
+  size_t n = 0;
+  for (auto _ : st) {
+    const size_t k = n++ % 64;
+    benchmark::DoNotOptimize(
+        uvms::forward_dynamics(f.model, f.data, f.states[k], f.inputs[k]).data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_ForwardDynamics);
+
+void BM_ForwardDynamicsNoDrag(benchmark::State& st) {
+  Fixture& f = fixture();
+  uvms::Model model = f.model;
+  model.effects.drag = false;
+  size_t n = 0;
+  for (auto _ : st) {
+    const size_t k = n++ % 64;
+    benchmark::DoNotOptimize(uvms::forward_dynamics(model, f.data, f.states[k], f.inputs[k]).data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_ForwardDynamicsNoDrag);
+
+void BM_Rk4Step(benchmark::State& st) {
+  Fixture& f = fixture();
+  uvms::State s(f.model);
+  size_t n = 0;
+  for (auto _ : st) {
+    // start each step from a stored state (a copy into preallocated storage, a few ns)
+    const size_t k = n++ % 64;
+    s = f.states[k];
+    uvms::rk4_step(f.model, f.data, f.work, s, f.inputs[k], 1e-3);
+    benchmark::DoNotOptimize(s.zeta.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_Rk4Step);
+
+// the stages of forward dynamics, to show where its time goes
+void BM_StageKinematics(benchmark::State& st) {
+  Fixture& f = fixture();
+  size_t n = 0;
+  for (auto _ : st) {
+    const uvms::State& s = f.states[n++ % 64];
+    uvms::forward_kinematics(f.model, f.data, s);
+    uvms::forward_velocities(f.model, f.data, s);
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_StageKinematics);
+
+void BM_StageBodyInertias(benchmark::State& st) {
+  Fixture& f = fixture();
+  uvms::forward_kinematics(f.model, f.data, f.states[0]);
+  for (auto _ : st) {
+    uvms::body_inertias(f.model, f.data);
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_StageBodyInertias);
+
+// on 64 states prepared beforehand, each in its own workspace
+void BM_StageExternalForces(benchmark::State& st) {
+  Fixture& f = fixture();
+  std::vector<uvms::Data> prepared(64, f.data);
+  for (int k = 0; k < 64; ++k) {
+    uvms::forward_kinematics(f.model, prepared[k], f.states[k]);
+    uvms::forward_velocities(f.model, prepared[k], f.states[k]);
+  }
+  size_t n = 0;
+  for (auto _ : st) {
+    uvms::external_forces(f.model, prepared[n++ % 64]);
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_StageExternalForces);
+
+void BM_StageBias(benchmark::State& st) {
+  Fixture& f = fixture();
+  const uvms::State& s = f.states[3];
+  uvms::forward_kinematics(f.model, f.data, s);
+  uvms::forward_velocities(f.model, f.data, s);
+  uvms::body_inertias(f.model, f.data);
+  uvms::external_forces(f.model, f.data);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(f.model.nv());
+  for (auto _ : st) {
+    uvms::rnea_pass(f.model, f.data, zero);
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_StageBias);
+
+void BM_StageCompositeInertia(benchmark::State& st) {
+  Fixture& f = fixture();
+  uvms::forward_kinematics(f.model, f.data, f.states[0]);
+  uvms::body_inertias(f.model, f.data);
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(uvms::mass_matrix(f.model, f.data).data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_StageCompositeInertia);
+
+void BM_StageCholeskySolve(benchmark::State& st) {
+  Fixture& f = fixture();
+  uvms::forward_kinematics(f.model, f.data, f.states[0]);
+  uvms::body_inertias(f.model, f.data);
+  uvms::mass_matrix(f.model, f.data);
+  Eigen::VectorXd x = f.inputs[0];
+  for (auto _ : st) {
+    f.data.L = f.data.M;
+    uvms::tree_cholesky_factor(f.data.tree, f.data.L);
+    x = f.inputs[0];
+    uvms::tree_cholesky_solve(f.data.tree, f.data.L, x);
+    benchmark::DoNotOptimize(x.data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_StageCholeskySolve);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::AddCustomContext("compiler", __VERSION__);
+#ifdef NDEBUG
+  benchmark::AddCustomContext("build", "optimized (NDEBUG)");
+#else
+  benchmark::AddCustomContext("build", "debug (assertions on)");
+#endif
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

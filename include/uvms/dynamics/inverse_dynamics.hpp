@@ -1,0 +1,27 @@
+#pragma once
+/// \file
+/// Inverse dynamics (eq. 13) by recursive Newton-Euler over the tree, with the per-body
+/// Kirchhoff equations of design §3 in Σ_I (added mass inside, Munk moment included):
+///   F_i = M_T r̈_i + ω_i × (M_T ṙ_i) − M_T (ω_i × ṙ_i),
+///   N_i = I_T ω̇_i + ω_i × (I_T ω_i) + ṙ_i × (M_T ṙ_i),
+/// minus drag, gravity and buoyancy. Base rows: u_0 = [f_0; τ_0], τ_0 about r_0, Σ_I.
+
+#include <Eigen/Core>
+
+#include "uvms/model/data.hpp"
+#include "uvms/model/model.hpp"
+#include "uvms/model/state.hpp"
+
+namespace uvms {
+
+/// u = M(q) ζ̇ + N(q, ζ) ζ + f_D for the given ζ̇ (size nv); result in data.tau.
+/// Runs forward_kinematics, forward_velocities, body_inertias and external_forces itself.
+const Eigen::VectorXd& inverse_dynamics(const Model& model, Data& data, const State& state,
+                                        const Eigen::Ref<const Eigen::VectorXd>& zeta_dot);
+
+/// The recursive pass alone, on the kinematics, inertias and external forces already in data.
+/// With include_external = false it is M ζ̇ + N ζ (no drag, gravity, buoyancy).
+void rnea_pass(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& zeta_dot,
+               bool include_external = true);
+
+}  // namespace uvms

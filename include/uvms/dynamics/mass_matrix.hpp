@@ -1,0 +1,15 @@
+#pragma once
+/// \file
+/// The mass matrix M(q) of eq. 13 (added mass included) by the composite-rigid-body algorithm,
+/// with every spatial inertia about the inertial origin in Σ_I.
+
+#include "uvms/model/data.hpp"
+#include "uvms/model/model.hpp"
+
+namespace uvms {
+
+/// data.M (nv × nv, symmetric positive definite). Needs forward_kinematics and body_inertias;
+/// leaves the composite inertias in data.bodies[i].I_c.
+const Eigen::MatrixXd& mass_matrix(const Model& model, Data& data);
+
+}  // namespace uvms

@@ -1,0 +1,22 @@
+#pragma once
+/// \file
+/// The external forces of eq. 13's f_D on every body: drag (eq. 9-10), gravity and buoyancy
+/// (eq. 11-12), as wrenches about the inertial origin in Σ_I.
+
+#include "uvms/model/data.hpp"
+#include "uvms/model/model.hpp"
+
+namespace uvms {
+
+/// Fills data.bodies[i].f_drag, f_grav (gravity m g at the CoM plus buoyancy −ρ V g at the CoB)
+/// and f_ext = f_drag + f_grav, honouring model.effects and the model's water current.
+/// Needs forward_kinematics and forward_velocities.
+void external_forces(const Model& model, Data& data);
+
+/// Σ_i f_ext,i: the resultant of drag, gravity and buoyancy about the inertial origin.
+Vec6 resultant_external_wrench(const Model& model, const Data& data);
+
+/// Drag power Σ (f · v + n · ω) over all bodies, relative to the water; never positive, W.
+double drag_power(const Model& model, const Data& data);
+
+}  // namespace uvms

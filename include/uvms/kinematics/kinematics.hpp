@@ -1,0 +1,28 @@
+#pragma once
+/// \file
+/// Kinematics of the vehicle-manipulator tree (eq. 1-3, 6-7).
+
+#include <Eigen/Core>
+
+#include "uvms/model/data.hpp"
+#include "uvms/model/model.hpp"
+#include "uvms/model/state.hpp"
+
+namespace uvms {
+
+/// Body poses in Σ_I: ^I R_i, frame origins p_i, centres of mass r_i and of buoyancy, joint axes
+/// k_i, the joint motion subspaces about the inertial origin and every arm's end-tip pose
+/// (p_e = p_n + R_n tip of the arm's last link; the end-tip attitude is the last link's frame).
+void forward_kinematics(const Model& model, Data& data, const State& state);
+
+/// Body velocities (eq. 6-7): ω_i, the CoM velocity ṙ_i and the frame-origin velocity, from
+/// ζ = [ṙ_0; ω_0; φ̇]. Needs forward_kinematics.
+void forward_velocities(const Model& model, Data& data, const State& state);
+
+/// The end-tip Jacobians of eq. 3, ν_e = A ν_0 + B φ̇^*, for arm `arm`:
+/// A = [[E₃, −(p̃_e − r̃_0)], [0, E₃]] (6 × 6) and B = [b_1 … b_n] (6 × n_arm) with
+/// b_i = [k_i × (p_e − p_i); k_i]. Needs forward_kinematics.
+void arm_jacobians(const Model& model, const Data& data, int arm,
+                   Eigen::Ref<Mat6> A, Eigen::Ref<Eigen::MatrixXd> B);
+
+}  // namespace uvms

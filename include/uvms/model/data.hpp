@@ -1,0 +1,79 @@
+#pragma once
+/// \file
+/// Workspace for one Model (house style: Model is read-only, Data holds every intermediate
+/// result). Data(model) allocates; the algorithms that fill it allocate nothing.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "uvms/dynamics/tree_cholesky.hpp"
+#include "uvms/model/model.hpp"
+
+namespace uvms {
+
+/// Per-body quantities, all in Σ_I unless the name says otherwise.
+struct BodyData {
+  // forward_kinematics
+  Mat3 R = Mat3::Identity();  ///< ^I R_i: body frame orientation
+  Vec3 p = Vec3::Zero();      ///< frame origin (joint point p_i for a link, r_0 for the base), m
+  Vec3 r = Vec3::Zero();      ///< r_i: centre of mass, m
+  Vec3 b = Vec3::Zero();      ///< centre of buoyancy, m
+  Vec3 k = Vec3::Zero();      ///< k_i: joint axis (links), unit
+  Vec6 S = Vec6::Zero();      ///< joint motion subspace at the inertial origin: [p_i × k_i; k_i]
+
+  // body_inertias
+  Mat3 M_T = Mat3::Zero();  ///< m E₃ + R M_a Rᵀ (eq. 4-5), kg
+  Mat3 I_T = Mat3::Zero();  ///< R (I + I_a) Rᵀ about the CoM (eq. 4-5), kg m²
+  Mat6 I_O = Mat6::Zero();  ///< spatial inertia about the inertial origin, [linear; angular]
+  Mat6 I_c = Mat6::Zero();  ///< composite spatial inertia of the subtree, about the origin
+
+  // forward_velocities
+  Vec3 omega = Vec3::Zero();  ///< ω_i, rad/s
+  Vec3 v = Vec3::Zero();      ///< ṙ_i: velocity of the centre of mass, m/s
+  Vec3 v_p = Vec3::Zero();    ///< velocity of the frame origin, m/s
+  double qd = 0.0;            ///< φ̇ of the joint that moves the body (links), rad/s
+
+  // external_forces: drag, gravity and buoyancy on the body, about the inertial origin
+  Vec6 f_drag = Vec6::Zero();
+  Vec6 f_grav = Vec6::Zero();  ///< gravity and buoyancy together
+  Vec6 f_ext = Vec6::Zero();   ///< f_drag + f_grav
+
+  // inverse_dynamics
+  Vec3 omega_dot = Vec3::Zero();  ///< ω̇_i
+  Vec3 a = Vec3::Zero();          ///< r̈_i
+  Vec6 f = Vec6::Zero();  ///< wrench the parent transmits to the subtree, about the origin
+};
+
+/// Workspace for one Model.
+struct Data {
+  explicit Data(const Model& model);
+
+  std::vector<BodyData> bodies;
+
+  // end-tips (forward_kinematics), one per arm
+  std::vector<Vec3> tip_position;  ///< p_e in Σ_I, m
+  std::vector<Mat3> tip_R;         ///< end-tip attitude ^I R_e (the last link's frame)
+
+  // dynamics (eq. 13)
+  Eigen::MatrixXd M;         ///< mass matrix M(q), nv × nv
+  Eigen::VectorXd bias;      ///< N(q, ζ) ζ + f_D, nv
+  Eigen::VectorXd tau;       ///< inverse_dynamics output u, nv
+  Eigen::VectorXd zeta_dot;  ///< forward_dynamics output, nv
+  Eigen::MatrixXd L;         ///< tree Cholesky factor of M (M = Lᵀ L), see tree_cholesky.hpp
+
+  // structure derived from the model
+  TreeSparsity tree;  ///< ancestors of each generalized coordinate (vehicle's six as a chain)
+  /// How each joint turns: 0, 1, 2 about its joint frame's x, y, z (sign in axis_sign), 3 any.
+  std::vector<int> axis_kind;
+  std::vector<double> axis_sign;
+
+  // momentum (eq. 8)
+  Mat6 C = Mat6::Zero();  ///< s = C ν_0 + D φ̇
+  Eigen::MatrixXd D;      ///< 6 × njoints
+  Vec6 s = Vec6::Zero();  ///< [η; μ], μ about the inertial origin
+
+  // scratch for the integrator and finite differences
+  Eigen::VectorXd scratch_a, scratch_b;
+};
+
+}  // namespace uvms

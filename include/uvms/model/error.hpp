@@ -1,0 +1,27 @@
+#pragma once
+/// \file
+/// The one exception type for bad input (design §8, house style "Errors").
+
+#include <stdexcept>
+#include <string>
+
+namespace uvms {
+
+/// Bad input in a model, state or scenario file, or in a model built in code. The message names
+/// the file, the key (a dotted path such as `arms[0].joints[1].link.mass`) and, where known, the
+/// line: `FILE:LINE: KEY: what is wrong`.
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string file, int line, std::string key, const std::string& what);
+
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }  ///< 1-based; 0 when unknown
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string key_;
+};
+
+}  // namespace uvms

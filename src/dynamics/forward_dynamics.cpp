@@ -1,0 +1,37 @@
+// Forward dynamics of eq. 13 by Cholesky of the mass matrix.
+#include "uvms/dynamics/forward_dynamics.hpp"
+
+#include <limits>
+
+#include "uvms/dynamics/inverse_dynamics.hpp"
+#include "uvms/dynamics/mass_matrix.hpp"
+#include "uvms/dynamics/tree_cholesky.hpp"
+#include "uvms/hydrodynamics/external_forces.hpp"
+#include "uvms/kinematics/kinematics.hpp"
+#include "uvms/momentum/momentum.hpp"
+
+namespace uvms {
+
+const Eigen::VectorXd& forward_dynamics(const Model& model, Data& data, const State& state,
+                                        const Eigen::Ref<const Eigen::VectorXd>& u) {
+  forward_kinematics(model, data, state);
+  forward_velocities(model, data, state);
+  body_inertias(model, data);
+  external_forces(model, data);
+  // bias N ζ + f_D: inverse dynamics at zero acceleration
+  data.scratch_a.setZero();
+  rnea_pass(model, data, data.scratch_a);
+  data.bias = data.tau;
+  // M ζ̇ = u − bias
+  mass_matrix(model, data);
+  data.L = data.M;
+  data.zeta_dot = u - data.bias;
+  if (tree_cholesky_factor(data.tree, data.L)) {
+    tree_cholesky_solve(data.tree, data.L, data.zeta_dot);
+  } else {
+    data.zeta_dot.setConstant(std::numeric_limits<double>::quiet_NaN());
+  }
+  return data.zeta_dot;
+}
+
+}  // namespace uvms

@@ -1,0 +1,85 @@
+// Momentum with added mass (eq. 4-8), about the inertial origin in Σ_I.
+#include "uvms/momentum/momentum.hpp"
+
+#include "uvms/model/rotation.hpp"
+
+namespace uvms {
+
+void body_inertias(const Model& model, Data& data) {
+  const bool added = model.effects.added_mass;
+  for (int i = 0; i < model.nbodies(); ++i) {
+    const Body& body = model.bodies[i];
+    BodyData& bd = data.bodies[i];
+    // M_T = m E₃ + R M_a Rᵀ, I_T = R (I + I_a) Rᵀ (eq. 4-5)
+    if (added) {
+      bd.M_T.noalias() = bd.R * body.added_mass * bd.R.transpose();
+      bd.M_T.diagonal().array() += body.mass;
+      bd.I_T.noalias() = bd.R * (body.inertia + body.added_inertia) * bd.R.transpose();
+    } else {
+      bd.M_T = body.mass * Mat3::Identity();
+      bd.I_T.noalias() = bd.R * body.inertia * bd.R.transpose();
+    }
+    // spatial inertia about the origin: CoM velocity ṙ = v_O − r̃ ω
+    const Mat3 rx = skew(bd.r);
+    const Mat3 Mr = bd.M_T * rx;
+    bd.I_O.topLeftCorner<3, 3>() = bd.M_T;
+    bd.I_O.topRightCorner<3, 3>() = -Mr;
+    bd.I_O.bottomLeftCorner<3, 3>().noalias() = rx * bd.M_T;
+    bd.I_O.bottomRightCorner<3, 3>().noalias() = bd.I_T - rx * Mr;
+  }
+}
+
+void momentum_matrices(const Model& model, Data& data) {
+  const BodyData& base = data.bodies[0];
+  const Mat3 r0x = skew(base.r);
+  Mat3 c11 = base.M_T, c12 = Mat3::Zero(), c21 = r0x * base.M_T, c22 = base.I_T;
+  for (int i = 1; i < model.nbodies(); ++i) {
+    const BodyData& bd = data.bodies[i];
+    const Mat3 rix = skew(bd.r);
+    const Mat3 rel = rix - r0x;
+    c11 += bd.M_T;
+    c12.noalias() -= bd.M_T * rel;
+    c21.noalias() += rix * bd.M_T;
+    c22 += bd.I_T;
+    c22.noalias() -= rix * bd.M_T * rel;
+  }
+  data.C << c11, c12, c21, c22;
+
+  // d_1i, d_2i: sums over link i and the links outboard of it in its arm
+  for (const Arm& arm : model.arms) {
+    for (int i = arm.first_joint; i < arm.first_joint + arm.njoints; ++i) {
+      const BodyData& bi = data.bodies[model.joints[i].body];
+      Vec3 d1 = Vec3::Zero(), d2 = Vec3::Zero();
+      for (int j = i; j < arm.first_joint + arm.njoints; ++j) {
+        const BodyData& bj = data.bodies[model.joints[j].body];
+        const Vec3 Mkr = bj.M_T * bi.k.cross(bj.r - bi.p);
+        d1 += Mkr;
+        d2 += bj.I_T * bi.k + bj.r.cross(Mkr);
+      }
+      data.D.col(i) << d1, d2;
+    }
+  }
+}
+
+const Vec6& momentum(const Model& model, Data& data) {
+  Vec3 eta = Vec3::Zero(), mu = Vec3::Zero();
+  for (int i = 0; i < model.nbodies(); ++i) {
+    const BodyData& bd = data.bodies[i];
+    const Vec3 h = bd.M_T * bd.v;
+    eta += h;
+    mu += bd.I_T * bd.omega + bd.r.cross(h);
+  }
+  data.s << eta, mu;
+  return data.s;
+}
+
+double kinetic_energy(const Model& model, const Data& data) {
+  double T = 0.0;
+  for (int i = 0; i < model.nbodies(); ++i) {
+    const BodyData& bd = data.bodies[i];
+    T += bd.v.dot(bd.M_T * bd.v) + bd.omega.dot(bd.I_T * bd.omega);
+  }
+  return 0.5 * T;
+}
+
+}  // namespace uvms

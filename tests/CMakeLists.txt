@@ -1,0 +1,33 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+file(GLOB_RECURSE UVMS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(uvms_tests ${UVMS_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_models.cpp)
+target_include_directories(uvms_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(uvms_tests PRIVATE uvms::uvms GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(uvms_tests PRIVATE
+  UVMS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  UVMS_TEST_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+if(TARGET uvms_app)
+  target_compile_definitions(uvms_tests PRIVATE UVMS_APP_PATH="$<TARGET_FILE:uvms_app>")
+  add_dependencies(uvms_tests uvms_app)
+endif()
+gtest_discover_tests(uvms_tests DISCOVERY_TIMEOUT 60)
+
+# The allocation test replaces the global operator new, so it is its own program.
+add_executable(uvms_alloc_tests ${CMAKE_CURRENT_SOURCE_DIR}/alloc/no_allocation.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test_models.cpp)
+target_include_directories(uvms_alloc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(uvms_alloc_tests PRIVATE uvms::uvms GTest::gtest GTest::gtest_main)
+target_compile_definitions(uvms_alloc_tests PRIVATE
+  UVMS_TEST_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+gtest_discover_tests(uvms_alloc_tests DISCOVERY_TIMEOUT 60)
+
+# A tiny program built against the installed package: find_package(uvms) must work.
+add_test(NAME install.find_package_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DUVMS_BINARY_DIR=${PROJECT_BINARY_DIR}
+    -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_check
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 600)

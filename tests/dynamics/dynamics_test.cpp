@@ -1,0 +1,245 @@
+// Dynamics (eq. 13): mass matrix, inverse and forward dynamics against each other, the momentum
+// theorem, conservation in ideal fluid, the Munk moment, on every test model.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+
+#include "test_models.hpp"
+#include "test_util.hpp"
+#include "uvms/dynamics/forward_dynamics.hpp"
+#include "uvms/dynamics/inverse_dynamics.hpp"
+#include "uvms/dynamics/mass_matrix.hpp"
+#include "uvms/hydrodynamics/external_forces.hpp"
+#include "uvms/kinematics/kinematics.hpp"
+#include "uvms/momentum/momentum.hpp"
+#include "uvms/simulation/integrator.hpp"
+
+namespace uvms {
+namespace {
+
+class DynamicsOnModel : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(DynamicsOnModel, MassMatrixIsSymmetricPositiveDefinite) {
+  const Model model = test::load_test_model(GetParam());
+  Data data(model);
+  std::mt19937 rng(20);
+  for (int n = 0; n < 50; ++n) {
+    const State s = test::random_state(model, rng);
+    forward_kinematics(model, data, s);
+    body_inertias(model, data);
+    const Eigen::MatrixXd& M = mass_matrix(model, data);
+    EXPECT_LT((M - M.transpose()).norm(), 1e-12 * M.norm());
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(M);
+    EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0);
+  }
+}
+
+// composite inertia against Newton-Euler: column k of M is the inverse dynamics of the unit
+// acceleration e_k at zero velocity with no external forces
+TEST_P(DynamicsOnModel, MassMatrixEqualsNewtonEulerColumns) {
+  const Model model = test::load_test_model(GetParam());
+  Data data(model);
+  std::mt19937 rng(21);
+  for (int n = 0; n < 20; ++n) {
+    State s = test::random_state(model, rng);
+    s.zeta.setZero();
+    forward_kinematics(model, data, s);
+    forward_velocities(model, data, s);
+    body_inertias(model, data);
+    const Eigen::MatrixXd M = mass_matrix(model, data);
+    for (int k = 0; k < model.nv(); ++k) {
+      const Eigen::VectorXd e = Eigen::VectorXd::Unit(model.nv(), k);
+      rnea_pass(model, data, e, false);
+      EXPECT_LT((data.tau - M.col(k)).norm(), 1e-13 * M.norm()) << "col " << k;
+    }
+  }
+}
+
+TEST_P(DynamicsOnModel, InverseDynamicsOfForwardDynamicsReturnsTheInput) {
+  Model model = test::load_test_model(GetParam());
+  model.environment.current = Vec3(0.1, 0.05, -0.02);
+  Data data(model);
+  std::mt19937 rng(22);
+  for (int n = 0; n < 100; ++n) {
+    const State s = test::random_state(model, rng);
+    const Eigen::VectorXd u = test::random_input(model, rng);
+    const Eigen::VectorXd zeta_dot = forward_dynamics(model, data, s, u);
+    const Eigen::VectorXd u_back = inverse_dynamics(model, data, s, zeta_dot);
+    EXPECT_LT(test::relative_error(u_back, u), 1e-10);
+  }
+}
+
+// the momentum theorem ties eq. 8 to eq. 13: ṡ (a 5-point finite difference of s along the
+// simulated motion) equals the resultant external wrench about the inertial origin, with drag,
+// gravity, buoyancy, thrust and joint torques all acting
+TEST_P(DynamicsOnModel, MomentumRateEqualsExternalWrench) {
+  Model model = test::load_test_model(GetParam());
+  model.environment.current = Vec3(0.1, 0.05, -0.02);
+  Data data(model);
+  Rk4Workspace work(model);
+  std::mt19937 rng(23);
+  auto momentum_at = [&](const State& s) {
+    forward_kinematics(model, data, s);
+    forward_velocities(model, data, s);
+    body_inertias(model, data);
+    return Vec6(momentum(model, data));
+  };
+  // s after time t, by RK4 with a fine step (backwards for negative t)
+  auto momentum_after = [&](State s, const Eigen::VectorXd& u, double t) {
+    const int steps = 10;
+    for (int k = 0; k < steps; ++k) rk4_step(model, data, work, s, u, t / steps);
+    return momentum_at(s);
+  };
+  for (int n = 0; n < 10; ++n) {
+    State s = test::random_state(model, rng);
+    forward_dynamics(model, data, s, Eigen::VectorXd::Zero(model.nv()));
+    const Eigen::VectorXd u = test::random_input(model, rng, data.M);
+    // follow the trajectory for a while first
+    for (int k = 0; k < 200; ++k) rk4_step(model, data, work, s, u, 1e-3);
+    const double d = 1e-3;
+    const Vec6 s_dot = (-momentum_after(s, u, 2 * d) + 8 * momentum_after(s, u, d) -
+                        8 * momentum_after(s, u, -d) + momentum_after(s, u, -2 * d)) /
+                       (12 * d);
+    forward_dynamics(model, data, s, u);
+    Vec6 wrench = resultant_external_wrench(model, data);
+    wrench.head<3>() += u.head<3>();
+    wrench.tail<3>() += u.segment<3>(3) + s.r0.cross(u.head<3>());
+    EXPECT_LT(test::relative_error(s_dot, wrench), 1e-6) << "sample " << n;
+  }
+}
+
+// ideal fluid (no drag, gravity, buoyancy, thrust): joint torques are internal, so s stays
+// constant whatever they do; with no torques the kinetic energy (added mass in) stays constant
+TEST_P(DynamicsOnModel, IdealFluidConservesMomentumAndEnergy) {
+  Model model = test::load_test_model(GetParam());
+  model.effects.drag = model.effects.gravity = model.effects.buoyancy = false;
+  Data data(model);
+  Rk4Workspace work(model);
+  std::mt19937 rng(24);
+  State s0 = test::random_state(model, rng);
+  auto evaluate = [&](const State& s) {
+    forward_kinematics(model, data, s);
+    forward_velocities(model, data, s);
+    body_inertias(model, data);
+  };
+  evaluate(s0);
+  const Vec6 p0 = momentum(model, data);
+  const double T0 = kinetic_energy(model, data);
+
+  const double h = 1e-3;
+  const int steps = 10000;  // 10 s
+  // varying joint torques (amplitude: 1 rad/s² for the link alone), zero base wrench
+  State s = s0;
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(model.nv());
+  Eigen::VectorXd phase(model.njoints()), amplitude(model.njoints());
+  forward_dynamics(model, data, s0, u);
+  for (int j = 0; j < model.njoints(); ++j) {
+    phase[j] = test::uniform(rng, 0, 6.28);
+    amplitude[j] = data.M(6 + j, 6 + j);
+  }
+  double worst_s = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    for (int j = 0; j < model.njoints(); ++j) {
+      u[6 + j] = amplitude[j] * std::sin(1.3 * k * h + phase[j]);
+    }
+    rk4_step(model, data, work, s, u, h);
+    if (k % 100 == 99) {
+      evaluate(s);
+      worst_s = std::max(worst_s, test::relative_error(momentum(model, data), p0));
+    }
+  }
+  EXPECT_LT(worst_s, 1e-9);
+
+  s = s0;
+  u.setZero();
+  double worst_T = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    rk4_step(model, data, work, s, u, h);
+    if (k % 100 == 99) {
+      evaluate(s);
+      worst_T = std::max(worst_T, std::abs(kinetic_energy(model, data) - T0) / T0);
+      worst_s = std::max(worst_s, test::relative_error(momentum(model, data), p0));
+    }
+  }
+  EXPECT_LT(worst_T, 1e-8);
+  EXPECT_LT(worst_s, 1e-9);
+}
+
+// global error of RK4 falls by 2⁴ when h is halved. Drag is off: |w| w has a discontinuous
+// second derivative wherever a flow component passes through zero, and a right-hand side that is
+// only C¹ does not show the fourth order cleanly.
+TEST_P(DynamicsOnModel, Rk4ConvergesWithFourthOrder) {
+  Model model = test::load_test_model(GetParam());
+  model.effects.drag = false;
+  Data data(model);
+  Rk4Workspace work(model);
+  std::mt19937 rng(25);
+  const State s0 = test::random_state(model, rng);
+  forward_dynamics(model, data, s0, Eigen::VectorXd::Zero(model.nv()));
+  const Eigen::VectorXd u = test::random_input(model, rng, data.M);
+  auto run = [&](double h) {
+    State s = s0;
+    const int steps = static_cast<int>(std::lround(1.0 / h));
+    for (int k = 0; k < steps; ++k) rk4_step(model, data, work, s, u, h);
+    Eigen::VectorXd y(3 + 4 + model.njoints() + model.nv());
+    y << s.r0, s.q0.coeffs(), s.phi, s.zeta;
+    return y;
+  };
+  const double h = 0.005;
+  const Eigen::VectorXd y1 = run(h), y2 = run(h / 2), y4 = run(h / 4);
+  const double ratio = (y1 - y2).norm() / (y2 - y4).norm();
+  EXPECT_GT(ratio, 14.0);
+  EXPECT_LT(ratio, 18.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllModels, DynamicsOnModel,
+                         ::testing::ValuesIn(test::test_model_names()));
+
+// a single body in ideal fluid, translating without turning: Kirchhoff's equations give the
+// Munk moment (M_T v) × v, which turns it (I_T ω̇ = (M_T v) × v at ω = 0)
+TEST(SingleBody, MunkMomentTurnsATranslatingBody) {
+  Model model = test::load_test_model("paper_uvms");
+  model.bodies.resize(1);
+  model.joints.clear();
+  model.arms.clear();
+  model.reference_angles.resize(0);
+  model.effects.drag = model.effects.gravity = model.effects.buoyancy = false;
+  Data data(model);
+  State s(model);
+  s.q0 = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized()));
+  const Vec3 v(0.3, -0.2, 0.1);
+  s.zeta.head<3>() = v;
+  const Eigen::VectorXd zeta_dot = forward_dynamics(model, data, s, Eigen::VectorXd::Zero(6));
+  const Mat3 R = s.q0.toRotationMatrix();
+  const Body& b = model.bodies[0];
+  const Mat3 M_T = b.mass * Mat3::Identity() + R * b.added_mass * R.transpose();
+  const Mat3 I_T = R * (b.inertia + b.added_inertia) * R.transpose();
+  const Vec3 omega_dot = I_T.inverse() * (M_T * v).cross(v);
+  EXPECT_GT(omega_dot.norm(), 1e-3);
+  EXPECT_LT(test::relative_error(Vec3(zeta_dot.segment<3>(3)), omega_dot), 1e-12);
+  // the linear acceleration is zero: pure translation keeps its momentum
+  EXPECT_LT(zeta_dot.head<3>().norm(), 1e-14);
+  // no added mass, no Munk moment
+  model.effects.added_mass = false;
+  forward_dynamics(model, data, s, Eigen::VectorXd::Zero(6));
+  EXPECT_LT(data.zeta_dot.norm(), 1e-14);
+}
+
+// design §2: neutrally buoyant, and trimmed (no gravity-buoyancy moment) at case 1's start
+TEST(DefaultModel, IsNeutrallyBuoyantAndTrimmedAtCase1Start) {
+  const Model model = test::load_test_model("paper_uvms");
+  Data data(model);
+  State s(model);
+  s.phi = model.reference_angles;
+  forward_kinematics(model, data, s);
+  forward_velocities(model, data, s);
+  external_forces(model, data);
+  const Vec6 w = resultant_external_wrench(model, data);
+  EXPECT_LT(w.head<3>().norm(), 1e-9);
+  EXPECT_LT(w.tail<3>().norm(), 1e-6);
+  // and the centre of buoyancy sits 0.03 m above the centre of mass (restoring)
+  EXPECT_DOUBLE_EQ(model.bodies[0].cob.z(), -0.03);
+}
+
+}  // namespace
+}  // namespace uvms

@@ -1,0 +1,669 @@
+// Model files: the default model against Table 1, the embedded copy, the test models, the thrust
+// curve, validate(), and one test per kind of bad input (design §8), each checking that the
+// message names the source, the exact key path and the line.
+#include "uvms/io/model_io.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <string>
+
+#include "test_models.hpp"
+#include "uvms/model/error.hpp"
+#include "uvms/model/rotation.hpp"
+
+namespace uvms {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+const std::string kSource = "bad.yaml";
+
+std::string paper_text() { return std::string(builtin_model_text("paper_uvms")); }
+
+// 1-based line of the nth occurrence of `what` in `text`
+int line_of(const std::string& text, const std::string& what, int nth = 1) {
+  std::size_t pos = std::string::npos;
+  for (int k = 0; k < nth; ++k) {
+    pos = text.find(what, pos == std::string::npos ? 0 : pos + 1);
+    if (pos == std::string::npos) {
+      ADD_FAILURE() << "'" << what << "' not found " << nth << " times";
+      return -1;
+    }
+  }
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
+}
+
+/// A model text with one edit and the line of the edit.
+struct Edited {
+  std::string text;
+  int line;
+};
+
+// `base` with the nth occurrence of `from` replaced by `to`
+Edited edit(const std::string& from, const std::string& to, int nth = 1,
+            const std::string& base = paper_text()) {
+  Edited e{base, line_of(base, from, nth)};
+  std::size_t pos = 0;
+  for (int k = 0; k < nth; ++k) pos = e.text.find(from, k == 0 ? 0 : pos + 1);
+  if (pos != std::string::npos) e.text.replace(pos, from.size(), to);
+  return e;
+}
+
+// parse_model(text, "bad.yaml") throws InputError with this key and line, and a message that
+// reads "bad.yaml:LINE: KEY: ..." and contains `what`
+::testing::AssertionResult fails_with(const std::string& text, const std::string& key, int line,
+                                      const std::string& what) {
+  try {
+    parse_model(text, kSource);
+  } catch (const InputError& e) {
+    std::string prefix = kSource;
+    if (line > 0) prefix += ":" + std::to_string(line);
+    prefix += ": ";
+    if (!key.empty()) prefix += key + ": ";
+    const std::string message = e.what();
+    if (e.file() == kSource && e.key() == key && e.line() == line && message.starts_with(prefix) &&
+        message.find(what) != std::string::npos) {
+      return ::testing::AssertionSuccess();
+    }
+    return ::testing::AssertionFailure() << "message '" << message << "' does not start with '"
+                                         << prefix << "' or lacks '" << what << "'";
+  } catch (const std::exception& e) {
+    return ::testing::AssertionFailure() << "threw another exception: " << e.what();
+  }
+  return ::testing::AssertionFailure() << "did not throw";
+}
+
+::testing::AssertionResult fails_with(const Edited& e, const std::string& key,
+                                      const std::string& what) {
+  return fails_with(e.text, key, e.line, what);
+}
+
+// a small valid model: one arm of one joint, one thruster, no optional keys
+const std::string kSmall = R"(name: small
+environment:
+  fluid_density: 1000.0
+  gravity: [0.0, 0.0, 9.81]
+vehicle:
+  mass: 10.0
+  inertia: [1.0, 1.0, 1.0]
+  volume: 0.01
+  center_of_buoyancy: [0.0, 0.0, -0.01]
+  added_mass: [1.0, 2.0, 3.0]
+  added_inertia: [0.1, 0.1, 0.1]
+  box: [0.5, 0.4, 0.3]
+  drag_coefficient: [1.0, 1.0, 1.0]
+thrust_curve:
+  dead_band: 1.0
+  max_voltage: 4.0
+  forward: [1.0, 0.0, 0.0]
+  reverse: [-1.0, 0.0, 0.0]
+thrusters:
+  - {name: surge, position: [0.0, 0.0, 0.0], direction: [1.0, 0.0, 0.0]}
+arms:
+  - name: arm
+    joints:
+      - name: j1
+        origin: {xyz: [0.25, 0.0, 0.0]}
+        servo: {torque_limit: 1.0, speed_limit: 1.0}
+        link:
+          mass: 1.0
+          inertia: [1.0e-3, 1.0e-3, 1.0e-3]
+          com: [0.0, 0.0, 0.05]
+          volume: 1.0e-4
+          center_of_buoyancy: [0.0, 0.0, 0.05]
+          added_mass: [0.1, 0.1, 0.01]
+          added_inertia: [1.0e-4, 1.0e-4, 1.0e-5]
+          drag_coefficient: 1.0
+          diameter: 0.05
+          tip: [0.0, 0.0, 0.1]
+)";
+
+Edited edit_small(const std::string& from, const std::string& to, int nth = 1) {
+  return edit(from, to, nth, kSmall);
+}
+
+// ---- valid models ------------------------------------------------------------------------------
+
+TEST(ModelIo, DefaultModelMatchesTable1) {
+  const Model model = default_model();
+  EXPECT_EQ(model.name, "paper_uvms");
+  ASSERT_EQ(model.nbodies(), 7);
+  ASSERT_EQ(model.njoints(), 6);
+  ASSERT_EQ(model.narms(), 2);
+  EXPECT_EQ(model.nv(), 12);
+
+  // masses (Table 1) and totals (design §2)
+  EXPECT_DOUBLE_EQ(model.bodies[0].mass, 104.52);
+  const double link_masses[] = {5.90, 2.86, 1.40};
+  for (int a = 0; a < 2; ++a) {
+    for (int k = 0; k < 3; ++k) EXPECT_DOUBLE_EQ(model.bodies[1 + 3 * a + k].mass, link_masses[k]);
+  }
+  EXPECT_NEAR(model.total_mass(), 124.84, 1e-9);
+  double link_volume = 0.0;
+  for (int i = 1; i < model.nbodies(); ++i) link_volume += model.bodies[i].volume;
+  EXPECT_NEAR(link_volume, 0.011514, 1e-6);
+  EXPECT_NEAR(model.total_volume(), 0.124840, 1e-6);  // neutrally buoyant
+
+  // vehicle and link 2 parameters
+  EXPECT_TRUE(model.bodies[0].inertia.isApprox(2.4 * Mat3::Identity()));
+  EXPECT_TRUE(
+      model.bodies[0].added_mass.isApprox(Vec3(73.19, 30.57, 99.54).asDiagonal().toDenseMatrix()));
+  EXPECT_EQ(model.bodies[0].shape, Shape::kBox);
+  EXPECT_TRUE(model.bodies[0].box.isApprox(Vec3(0.870, 0.640, 0.335)));
+  EXPECT_TRUE(model.bodies[0].com.isZero());
+  const Body& link2 = model.bodies[2];
+  EXPECT_EQ(link2.name, "right_link_2");
+  EXPECT_EQ(link2.shape, Shape::kCylinder);
+  EXPECT_TRUE(link2.inertia.diagonal().isApprox(Vec3(3.575e-3, 23.24e-3, 23.24e-3)));
+  EXPECT_TRUE(link2.tip.isApprox(Vec3(0.305, 0.0, 0.0)));
+  EXPECT_DOUBLE_EQ(link2.diameter, 0.10);
+  EXPECT_TRUE(link2.drag_coefficients.isApprox(Vec3::Constant(1.0)));
+
+  // tree: arms in order, chains from the vehicle
+  EXPECT_EQ(model.arms[0].name, "right");
+  EXPECT_EQ(model.arms[1].first_joint, 3);
+  EXPECT_EQ(model.arms[1].njoints, 3);
+  const int parents[] = {-1, 0, 1, 2, 0, 4, 5};
+  const int arms[] = {-1, 0, 0, 0, 1, 1, 1};
+  for (int i = 0; i < 7; ++i) {
+    EXPECT_EQ(model.bodies[i].parent, parents[i]) << i;
+    EXPECT_EQ(model.bodies[i].arm, arms[i]) << i;
+  }
+  for (int j = 0; j < 6; ++j) EXPECT_EQ(model.joints[j].body, j + 1);
+
+  // joint origins (design §2)
+  EXPECT_TRUE(model.joints[0].origin_xyz.isApprox(Vec3(0.435, 0.15, 0.10)));
+  EXPECT_TRUE(model.joints[3].origin_xyz.isApprox(Vec3(0.435, -0.15, 0.10)));
+  EXPECT_TRUE(model.joints[0].origin_R.isApprox(rpy_to_matrix(Vec3(0.0, 90.0 * kDeg, 0.0))));
+  EXPECT_TRUE((model.joints[0].origin_R * model.joints[0].axis).isApprox(Vec3::UnitX()));
+  EXPECT_TRUE(model.joints[1].origin_R.isApprox(rpy_to_matrix(Vec3(kDeg * 180, -kDeg * 90, 0))));
+  EXPECT_DOUBLE_EQ(model.joints[2].torque_limit, 3.8);
+  EXPECT_DOUBLE_EQ(model.joints[2].speed_limit, 6.5);
+
+  // thrusters and thrust curve
+  ASSERT_EQ(model.thrusters.size(), 6u);
+  for (const Thruster& t : model.thrusters) {
+    EXPECT_NEAR(t.curve.max_thrust(), 15.98, 0.005) << t.name;
+    EXPECT_NEAR(t.curve.min_thrust(), -8.85, 0.005) << t.name;
+    EXPECT_NEAR(t.direction.norm(), 1.0, 1e-15);
+  }
+  EXPECT_TRUE(model.thrusters[2].direction.isApprox(Vec3::UnitZ()));
+
+  // reference configuration, given in degrees
+  ASSERT_EQ(model.reference_angles.size(), 6);
+  EXPECT_NEAR(model.reference_angles[1], -100.0 * kDeg, 1e-12);
+  EXPECT_NEAR(model.reference_angles[4], 100.0 * kDeg, 1e-12);
+  EXPECT_TRUE(model.effects.added_mass && model.effects.drag && model.effects.gravity &&
+              model.effects.buoyancy);
+}
+
+TEST(ModelIo, EmbeddedTextEqualsFileOnDisk) {
+  std::ifstream in(std::string(UVMS_SOURCE_DIR) + "/models/paper_uvms.yaml", std::ios::binary);
+  ASSERT_TRUE(in);
+  std::stringstream file;
+  file << in.rdbuf();
+  EXPECT_EQ(builtin_model_text("paper_uvms"), file.str());
+  EXPECT_EQ(builtin_model_text("default"), file.str());
+}
+
+TEST(ModelIo, BuiltinNames) {
+  const std::vector<std::string> names = builtin_model_names();
+  EXPECT_NE(std::find(names.begin(), names.end(), "paper_uvms"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "default"), names.end());
+  EXPECT_EQ(load_model("default").total_mass(), load_model("paper_uvms").total_mass());
+  try {
+    builtin_model_text("nope");
+    FAIL() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "<builtin:nope>");
+  }
+}
+
+TEST(ModelIo, TestModelsLoad) {
+  for (const std::string& name : test::test_model_names()) {
+    SCOPED_TRACE(name);
+    const Model model = test::load_test_model(name);
+    EXPECT_EQ(model.name, name);
+    EXPECT_NO_THROW(validate(model));
+  }
+  const Model one = test::load_test_model("single_arm_5dof");
+  ASSERT_EQ(one.narms(), 1);
+  ASSERT_EQ(one.njoints(), 5);
+  EXPECT_TRUE(one.joints[3].axis.isApprox(Vec3(0.0, 0.6, 0.8)));
+  EXPECT_TRUE(one.joints[2].axis.isApprox(Vec3::UnitX()));
+  EXPECT_NE(one.bodies[4].inertia(0, 2), 0.0);  // full inertia
+  EXPECT_EQ(one.bodies[4].inertia(0, 2), one.bodies[4].inertia(2, 0));
+  EXPECT_FALSE(one.bodies[5].cob.isApprox(one.bodies[5].com));
+  EXPECT_NEAR(one.reference_angles[3], 45.0 * kDeg, 1e-12);
+
+  const Model three = test::load_test_model("three_arms");
+  ASSERT_EQ(three.narms(), 3);
+  EXPECT_EQ(three.arms[0].njoints, 3);
+  EXPECT_EQ(three.arms[1].njoints, 2);
+  EXPECT_EQ(three.arms[2].njoints, 4);
+  EXPECT_EQ(three.bodies[4].parent, 0);  // first link of the second arm
+  EXPECT_EQ(three.bodies[6].parent, 0);
+  EXPECT_EQ(three.bodies[7].parent, 6);
+  EXPECT_EQ(three.bodies[1].name, "bow_1_link");    // default link name
+  EXPECT_EQ(three.bodies[0].name, "vehicle");       // default vehicle name
+  EXPECT_TRUE(three.environment.current.isZero());  // current is optional
+}
+
+TEST(ModelIo, SmallModelDefaults) {
+  const Model model = parse_model(kSmall, "small.yaml");
+  EXPECT_TRUE(model.joints[0].axis.isApprox(Vec3::UnitZ()));    // axis default
+  EXPECT_TRUE(model.joints[0].origin_R.isIdentity());           // rpy default
+  EXPECT_TRUE(model.reference_angles.isZero());                 // reference default
+  EXPECT_TRUE(model.effects.added_mass && model.effects.drag);  // effects default
+  EXPECT_TRUE(model.thrusters[0].curve.forward.isApprox(Vec3(1.0, 0.0, 0.0)));
+}
+
+TEST(ModelIo, FullSymmetricInertiaAndNearlyUnitAxisAccepted) {
+  // an SPD inertia need not satisfy the principal moments' triangle inequality
+  Model model = parse_model(edit_small("inertia: [1.0, 1.0, 1.0]", "inertia: [1.0, 1.0, 5.0]").text,
+                            "x.yaml");
+  EXPECT_DOUBLE_EQ(model.bodies[0].inertia(2, 2), 5.0);
+  model = parse_model(edit_small("inertia: [1.0e-3, 1.0e-3, 1.0e-3]",
+                                 "inertia: [[2, 0.5, 0.1], [0.5, 3, 0.2], [0.1, 0.2, 4]]")
+                          .text,
+                      "x.yaml");
+  EXPECT_DOUBLE_EQ(model.bodies[1].inertia(0, 1), 0.5);
+  EXPECT_DOUBLE_EQ(model.bodies[1].inertia(2, 1), 0.2);
+  // zero added mass is positive semidefinite
+  EXPECT_NO_THROW(parse_model(
+      edit_small("added_mass: [1.0, 2.0, 3.0]", "added_mass: [0, 0, 0]").text, "x.yaml"));
+  // within 1e-6 of unit length: accepted and stored normalised
+  model = parse_model(
+      edit_small("direction: [1.0, 0.0, 0.0]", "direction: [1.0000005, 0.0, 0.0]").text, "x.yaml");
+  EXPECT_NEAR(model.thrusters[0].direction.norm(), 1.0, 1e-15);
+  // zero arms are allowed
+  const std::string no_arms = kSmall.substr(0, kSmall.find("arms:")) + "arms: []\n";
+  model = parse_model(no_arms, "x.yaml");
+  EXPECT_EQ(model.nbodies(), 1);
+  EXPECT_EQ(model.reference_angles.size(), 0);
+}
+
+TEST(ModelIo, LoadsFromFile) {
+  const Model model = load_model(std::string(UVMS_SOURCE_DIR) + "/models/paper_uvms.yaml");
+  EXPECT_NEAR(model.total_mass(), 124.84, 1e-9);
+}
+
+// ---- thrust curve and validate() -----------------------------------------------------------
+
+TEST(ThrustCurve, PaperValues) {
+  const ThrustCurve c;  // the defaults are the paper's (Yamada & Sagara 2002)
+  EXPECT_NEAR(c.thrust(4.0), 15.98, 0.005);
+  EXPECT_NEAR(c.thrust(4.0), 1.341 * 16 - 1.363 * 4 - 0.026, 1e-12);
+  EXPECT_NEAR(c.thrust(-4.0), -8.849, 0.0005);
+  EXPECT_EQ(c.thrust(0.0), 0.0);
+  EXPECT_EQ(c.thrust(1.2), 0.0);
+  EXPECT_EQ(c.thrust(-1.2), 0.0);
+  EXPECT_EQ(c.thrust(0.7), 0.0);
+  EXPECT_NEAR(c.thrust(1.2 + 1e-12), 0.269, 0.001);  // the jump at the band edge (design §2)
+  EXPECT_NEAR(c.thrust(-1.2 - 1e-12), -0.078, 0.001);
+  EXPECT_EQ(c.thrust(10.0), c.thrust(4.0));  // clamped
+  EXPECT_EQ(c.thrust(-7.0), c.thrust(-4.0));
+  EXPECT_EQ(c.max_thrust(), c.thrust(4.0));
+  EXPECT_EQ(c.min_thrust(), c.thrust(-4.0));
+  EXPECT_LT(c.thrust(2.0), c.thrust(3.0));
+  EXPECT_LT(c.thrust(-3.0), c.thrust(-2.0));
+}
+
+// validate() throws InputError on "<model>" whose key contains `key`
+::testing::AssertionResult invalid(const Model& model, const std::string& key) {
+  try {
+    validate(model);
+  } catch (const InputError& e) {
+    if (e.file() == "<model>" && e.key().find(key) != std::string::npos) {
+      return ::testing::AssertionSuccess();
+    }
+    return ::testing::AssertionFailure() << "wrong message: " << e.what();
+  }
+  return ::testing::AssertionFailure() << "validate() did not throw";
+}
+
+TEST(ModelValidate, CatchesInconsistentModelsBuiltInCode) {
+  const Model good = default_model();
+  EXPECT_NO_THROW(validate(good));
+  Model m = good;
+  m.bodies[2].mass = -1.0;
+  EXPECT_TRUE(invalid(m, "bodies[2](right_link_2).mass"));
+  m = good;
+  m.bodies[3].inertia(0, 1) = 1e-3;
+  EXPECT_TRUE(invalid(m, "bodies[3](right_link_3).inertia"));
+  m = good;
+  m.bodies[0].added_mass(1, 1) = -1.0;
+  EXPECT_TRUE(invalid(m, "bodies[0](vehicle).added_mass"));
+  m = good;
+  m.joints[4].axis = Vec3(0.0, 0.0, 1.001);
+  EXPECT_TRUE(invalid(m, "joints[4](left_2).axis"));
+  m = good;
+  m.bodies[5].parent = 0;
+  EXPECT_TRUE(invalid(m, "bodies[5](left_link_2).parent"));
+  m = good;
+  m.arms[1].first_joint = 2;
+  EXPECT_TRUE(invalid(m, "arms[1](left).first_joint"));
+  m = good;
+  m.arms[1].njoints = 2;
+  EXPECT_TRUE(invalid(m, "arms"));
+  m = good;
+  m.joints.pop_back();
+  EXPECT_TRUE(invalid(m, "bodies"));
+  m = good;
+  m.reference_angles.resize(5);
+  EXPECT_TRUE(invalid(m, "reference_angles"));
+  m = good;
+  m.bodies[1].com.x() = std::nan("");
+  EXPECT_TRUE(invalid(m, "bodies[1](right_link_1).com"));
+  m = good;
+  m.thrusters[1].curve.forward = Vec3(-1.0, 0.0, 0.0);
+  EXPECT_TRUE(invalid(m, "thrusters[1](horizontal_starboard).curve.forward"));
+  m = good;
+  m.thrusters[0].name = m.thrusters[1].name;
+  EXPECT_TRUE(invalid(m, "thrusters[1]"));
+  m = good;
+  m.environment.fluid_density = 0.0;
+  EXPECT_TRUE(invalid(m, "environment.fluid_density"));
+}
+
+// ---- bad input: one test per kind ------------------------------------------------------------
+
+TEST(ModelIoError, YamlSyntax) {
+  EXPECT_TRUE(
+      fails_with(edit("  volume: 0.113326", "  volume: 0.113326: 2"), "", "YAML syntax error"));
+}
+
+TEST(ModelIoError, EmptyText) {
+  EXPECT_TRUE(fails_with("", "", 0, "empty"));
+  EXPECT_TRUE(fails_with("# only a comment\n", "", 0, "empty"));
+}
+
+TEST(ModelIoError, MissingRequiredKey) {
+  const std::string text = edit("          mass: 2.86\n", "").text;
+  EXPECT_TRUE(fails_with(text, "arms[0].joints[1].link.mass", line_of(text, "        link:", 2),
+                         "missing required key"));
+  const std::string no_density = edit("  fluid_density: 1000.0", "  # no density").text;
+  EXPECT_TRUE(fails_with(no_density, "environment.fluid_density",
+                         line_of(no_density, "environment:"), "missing required key"));
+  const std::string no_name = edit("name: paper_uvms\n", "").text;
+  EXPECT_TRUE(fails_with(no_name, "name", line_of(no_name, "environment:"), "missing"));
+}
+
+TEST(ModelIoError, UnknownKey) {
+  EXPECT_TRUE(fails_with(edit("          mass: 2.86", "          mas: 2.86"),
+                         "arms[0].joints[1].link.mas", "unknown key"));
+  EXPECT_TRUE(fails_with(edit("  drag: true", "  darg: true"), "effects.darg", "unknown key"));
+  EXPECT_TRUE(fails_with(edit("name: paper_uvms", "nmae: paper_uvms"), "nmae", "unknown key"));
+  EXPECT_TRUE(fails_with(edit_small("{name: surge,", "{name: surge, thrust: 3,"),
+                         "thrusters[0].thrust", "unknown key"));
+}
+
+TEST(ModelIoError, DuplicateKey) {
+  EXPECT_TRUE(fails_with(edit("  volume: 0.113326", "  mass: 1.0\n  volume: 0.113326"),
+                         "vehicle.mass", "duplicate key"));
+}
+
+TEST(ModelIoError, MapWhereNumberExpected) {
+  EXPECT_TRUE(fails_with(edit("mass: 2.86", "mass: {value: 2.86}"), "arms[0].joints[1].link.mass",
+                         "expected a number, got a map"));
+}
+
+TEST(ModelIoError, StringWhereNumberExpected) {
+  EXPECT_TRUE(fails_with(edit("mass: 2.86", "mass: heavy"), "arms[0].joints[1].link.mass",
+                         "expected a number, got 'heavy'"));
+  EXPECT_TRUE(fails_with(edit("mass: 2.86", "mass: \"2.86\""), "arms[0].joints[1].link.mass",
+                         "expected a number, got the string \"2.86\""));
+  EXPECT_TRUE(fails_with(edit("mass: 2.86", "mass: 2.86kg"), "arms[0].joints[1].link.mass",
+                         "expected a number"));
+  EXPECT_TRUE(fails_with(edit("mass: 2.86", "mass:"), "arms[0].joints[1].link.mass",
+                         "expected a number, got nothing"));
+}
+
+TEST(ModelIoError, WrongTypeElsewhere) {
+  EXPECT_TRUE(
+      fails_with(edit("  drag: true", "  drag: 1"), "effects.drag", "expected true or false"));
+  EXPECT_TRUE(fails_with(edit_small("servo: {torque_limit: 1.0, speed_limit: 1.0}", "servo: 1.0"),
+                         "arms[0].joints[0].servo", "expected a map"));
+  const std::string not_a_list =
+      edit_small("  - {name: surge, position: [0.0, 0.0, 0.0], direction: [1.0, 0.0, 0.0]}",
+                 "  surge: 1")
+          .text;
+  EXPECT_TRUE(fails_with(not_a_list, "thrusters", line_of(not_a_list, "thrusters:"),
+                         "expected a list, got a map"));
+  EXPECT_TRUE(fails_with(edit("  gravity: [0.0, 0.0, 9.81]", "  gravity: {x: 0}"),
+                         "environment.gravity", "expected a list of 3 numbers, got a map"));
+  EXPECT_TRUE(fails_with(edit("  gravity: [0.0, 0.0, 9.81]", "  gravity: 9.81"),
+                         "environment.gravity", "expected a list of 3 numbers"));
+  EXPECT_TRUE(fails_with(edit("  - name: right\n", "  - name: [right]\n"), "arms[0].name",
+                         "expected a name"));
+}
+
+TEST(ModelIoError, WrongVectorSize) {
+  EXPECT_TRUE(fails_with(edit("gravity: [0.0, 0.0, 9.81]", "gravity: [0.0, 9.81]"),
+                         "environment.gravity", "expected a list of 3 numbers, got a list of 2"));
+  EXPECT_TRUE(fails_with(edit("tip: [0.305, 0.0, 0.0]", "tip: [0.305, 0.0, 0.0, 0.0]"),
+                         "arms[0].joints[1].link.tip", "got a list of 4"));
+  EXPECT_TRUE(fails_with(edit("forward: [1.341, -1.363, -0.026]", "forward: [1.341, -1.363]"),
+                         "thrust_curve.forward", "expected a list of 3 numbers"));
+  EXPECT_TRUE(fails_with(edit("inertia: [2.4, 2.4, 2.4]", "inertia: [2.4, 2.4]"), "vehicle.inertia",
+                         "expected a diagonal [xx, yy, zz] or a 3x3 matrix"));
+  EXPECT_TRUE(fails_with(edit("inertia: [2.4, 2.4, 2.4]", "inertia: [[2.4, 0], [0, 2.4], [0, 0]]"),
+                         "vehicle.inertia[0]", "expected a list of 3 numbers"));
+}
+
+TEST(ModelIoError, NanOrInf) {
+  EXPECT_TRUE(fails_with(edit("fluid_density: 1000.0", "fluid_density: .nan"),
+                         "environment.fluid_density", "must be a finite number, got .nan"));
+  EXPECT_TRUE(fails_with(edit("box: [0.870, 0.640, 0.335]", "box: [0.870, .inf, 0.335]"),
+                         "vehicle.box[1]", "finite"));
+  EXPECT_TRUE(fails_with(edit("com: [0.1525, 0.0, 0.0]", "com: [0.1525, -.Inf, 0.0]", 2),
+                         "arms[1].joints[1].link.com[1]", "finite"));
+  EXPECT_TRUE(fails_with(edit("volume: 7.3042029e-4", "volume: nan"),
+                         "arms[0].joints[0].link.volume", "finite"));
+  EXPECT_TRUE(fails_with(edit("volume: 7.3042029e-4", "volume: 1e999"),
+                         "arms[0].joints[0].link.volume", "out of range"));
+}
+
+TEST(ModelIoError, NonPositiveMass) {
+  EXPECT_TRUE(fails_with(edit("mass: 2.86", "mass: -2.86", 2), "arms[1].joints[1].link.mass",
+                         "must be > 0, got -2.86"));
+  EXPECT_TRUE(fails_with(edit("mass: 104.52", "mass: 0"), "vehicle.mass", "must be > 0"));
+}
+
+TEST(ModelIoError, NegativeVolume) {
+  EXPECT_TRUE(fails_with(edit("volume: 2.6310838e-3", "volume: -2.6310838e-3"),
+                         "arms[0].joints[2].link.volume", "must be >= 0"));
+  EXPECT_NO_THROW(parse_model(edit_small("volume: 1.0e-4", "volume: 0").text, "x.yaml"));
+}
+
+TEST(ModelIoError, NonPositiveDiameter) {
+  EXPECT_TRUE(fails_with(edit("diameter: 0.10", "diameter: 0.0", 6),
+                         "arms[1].joints[2].link.diameter", "must be > 0"));
+}
+
+TEST(ModelIoError, NonPositiveBoxEdge) {
+  EXPECT_TRUE(fails_with(edit("box: [0.870, 0.640, 0.335]", "box: [0.870, 0.640, -0.335]"),
+                         "vehicle.box[2]", "must be > 0"));
+}
+
+TEST(ModelIoError, NegativeDragCoefficient) {
+  EXPECT_TRUE(
+      fails_with(edit("drag_coefficient: [1.2, 1.2, 1.2]", "drag_coefficient: [1.2, -1, 1.2]"),
+                 "vehicle.drag_coefficient[1]", "must be >= 0"));
+  EXPECT_TRUE(fails_with(edit("drag_coefficient: 1.0", "drag_coefficient: -0.5", 3),
+                         "arms[0].joints[2].link.drag_coefficient", "must be >= 0"));
+}
+
+TEST(ModelIoError, NonPositiveFluidDensity) {
+  EXPECT_TRUE(fails_with(edit("fluid_density: 1000.0", "fluid_density: 0.0"),
+                         "environment.fluid_density", "must be > 0"));
+}
+
+TEST(ModelIoError, InertiaNotSymmetric) {
+  EXPECT_TRUE(fails_with(
+      edit("inertia: [2.4, 2.4, 2.4]", "inertia: [[2.4, 0.1, 0], [0, 2.4, 0], [0, 0, 2.4]]"),
+      "vehicle.inertia", "matrix is not symmetric"));
+}
+
+TEST(ModelIoError, InertiaNotPositiveDefinite) {
+  EXPECT_TRUE(fails_with(
+      edit("inertia: [1.75e-3, 13.97e-3, 13.97e-3]", "inertia: [1.75e-3, -13.97e-3, 13.97e-3]"),
+      "arms[0].joints[2].link.inertia", "matrix is not positive definite"));
+  EXPECT_TRUE(fails_with(edit("inertia: [2.4, 2.4, 2.4]", "inertia: [2.4, 0.0, 2.4]"),
+                         "vehicle.inertia", "not positive definite"));
+  EXPECT_TRUE(
+      fails_with(edit("inertia: [2.4, 2.4, 2.4]", "inertia: [[1, 2, 0], [2, 1, 0], [0, 0, 1]]"),
+                 "vehicle.inertia", "not positive definite (eigenvalues -1"));
+}
+
+TEST(ModelIoError, AddedMassNotPositiveSemidefinite) {
+  EXPECT_TRUE(
+      fails_with(edit("added_mass: [73.19, 30.57, 99.54]", "added_mass: [73.19, -1, 99.54]"),
+                 "vehicle.added_mass", "matrix is not positive semidefinite"));
+  EXPECT_TRUE(fails_with(edit("added_inertia: [2.454e-3, 27.0e-3, 27.0e-3]",
+                              "added_inertia: [[1, 0, 0], [0, 1, 0.5], [0, 0.4, 1]]"),
+                         "arms[0].joints[1].link.added_inertia", "matrix is not symmetric"));
+}
+
+TEST(ModelIoError, NonUnitAxisOrDirection) {
+  EXPECT_TRUE(fails_with(edit("axis: [0.0, 0.0, 1.0]", "axis: [0.0, 0.0, 2.0]", 5),
+                         "arms[1].joints[1].axis", "must be a unit vector, has norm 2"));
+  EXPECT_TRUE(fails_with(edit("direction: [0.0, 1.0, 0.0]", "direction: [0.0, 1.00001, 0.0]"),
+                         "thrusters[4].direction", "must be a unit vector"));
+  EXPECT_TRUE(fails_with(edit("axis: [0.0, 0.0, 1.0]", "axis: [0.0, 0.0, 0.0]"),
+                         "arms[0].joints[0].axis", "must be a unit vector"));
+}
+
+TEST(ModelIoError, ZeroLengthTip) {
+  EXPECT_TRUE(fails_with(edit("tip: [0.335, 0.0, 0.0]", "tip: [0.0, 0.0, 0.0]"),
+                         "arms[0].joints[2].link.tip", "must not be zero"));
+}
+
+TEST(ModelIoError, DuplicateNames) {
+  EXPECT_TRUE(fails_with(edit("name: left_link_2", "name: right_link_2"),
+                         "arms[1].joints[1].link.name", "duplicate body name 'right_link_2'"));
+  EXPECT_TRUE(fails_with(edit("name: left_3", "name: left_1"), "arms[1].joints[2].name",
+                         "duplicate joint name 'left_1'"));
+  EXPECT_TRUE(fails_with(edit("name: lateral_bottom,", "name: lateral_top,"), "thrusters[5].name",
+                         "duplicate thruster name 'lateral_top'"));
+  EXPECT_TRUE(fails_with(edit("  - name: left\n", "  - name: right\n"), "arms[1].name",
+                         "duplicate arm name 'right'"));
+  EXPECT_TRUE(fails_with(edit("name: left_link_1", "name: vehicle"), "arms[1].joints[0].link.name",
+                         "duplicate body name 'vehicle'"));
+}
+
+TEST(ModelIoError, ArmWithZeroJoints) {
+  const std::string text = kSmall.substr(0, kSmall.find("    joints:")) + "    joints: []\n";
+  EXPECT_TRUE(fails_with(text, "arms[0].joints", line_of(text, "joints: []"),
+                         "an arm needs at least one joint"));
+}
+
+TEST(ModelIoError, BadThrustCurve) {
+  EXPECT_TRUE(fails_with(edit("dead_band: 1.2", "dead_band: -0.1"), "thrust_curve.dead_band",
+                         "must be >= 0"));
+  EXPECT_TRUE(fails_with(edit("max_voltage: 4.0", "max_voltage: 1.0"), "thrust_curve.max_voltage",
+                         "must be finite and > dead_band"));
+  EXPECT_TRUE(fails_with(edit("forward: [1.341, -1.363, -0.026]", "forward: [0.0, 1.0, -5.0]"),
+                         "thrust_curve.forward", "thrust at +max_voltage must be > 0"));
+  EXPECT_TRUE(fails_with(edit("reverse: [-0.763, -0.835, 0.019]", "reverse: [0.0, 1.0, 5.0]"),
+                         "thrust_curve.reverse", "thrust at -max_voltage must be < 0"));
+  // forward rises to 4 V but falls just above the band: F = (v − 2)² + 1
+  EXPECT_TRUE(fails_with(edit("forward: [1.341, -1.363, -0.026]", "forward: [1.0, -4.0, 5.0]"),
+                         "thrust_curve.forward", "must increase strictly"));
+  // reverse decreasing in v
+  EXPECT_TRUE(fails_with(edit("reverse: [-0.763, -0.835, 0.019]", "reverse: [0.0, -1.0, -20.0]"),
+                         "thrust_curve.reverse", "must increase strictly"));
+  // increasing, but negative just above the band: the whole curve is not monotonic
+  EXPECT_TRUE(fails_with(edit("forward: [1.341, -1.363, -0.026]", "forward: [0.0, 2.0, -3.0]"),
+                         "thrust_curve.forward", "just above the dead band"));
+  // a thruster's own curve is checked under its own key
+  EXPECT_TRUE(fails_with(
+      edit_small("direction: [1.0, 0.0, 0.0]}",
+                 "direction: [1.0, 0.0, 0.0], thrust_curve: {dead_band: 1.0, max_voltage: 0.5, "
+                 "forward: [1, 0, 0], reverse: [-1, 0, 0]}}"),
+      "thrusters[0].thrust_curve.max_voltage", "> dead_band"));
+  // no curve at all
+  const std::string no_curve =
+      kSmall.substr(0, kSmall.find("thrust_curve:")) + kSmall.substr(kSmall.find("thrusters:"));
+  EXPECT_TRUE(fails_with(no_curve, "thrusters[0].thrust_curve", line_of(no_curve, "{name: surge"),
+                         "no top-level thrust_curve"));
+}
+
+TEST(ModelIoError, NonPositiveServoLimit) {
+  EXPECT_TRUE(fails_with(edit("torque_limit: 3.8", "torque_limit: 0", 4),
+                         "arms[1].joints[0].servo.torque_limit", "must be > 0"));
+  EXPECT_TRUE(fails_with(edit("speed_limit: 6.5}", "speed_limit: -6.5}", 2),
+                         "arms[0].joints[1].servo.speed_limit", "must be > 0"));
+}
+
+TEST(ModelIoError, ReferenceConfigurationWrongLength) {
+  EXPECT_TRUE(fails_with(edit("joint_angles_deg: [0.0, -100.0, 100.0, 0.0, 100.0, -100.0]",
+                              "joint_angles_deg: [0.0, -100.0, 100.0, 0.0, 100.0]"),
+                         "reference_configuration.joint_angles_deg",
+                         "expected a list of 6 numbers, got a list of 5"));
+  const Edited both =
+      edit("joint_angles_deg: [", "joint_angles: [0, 0, 0, 0, 0, 0]\n  joint_angles_deg: [");
+  EXPECT_TRUE(fails_with(both.text, "reference_configuration.joint_angles_deg", both.line + 1,
+                         "give either joint_angles or joint_angles_deg, not both"));
+}
+
+TEST(ModelIoError, BothRpyAndRpyDeg) {
+  const Edited e = edit("rpy_deg: [0.0, 0.0, 0.0]}", "rpy: [0, 0, 0], rpy_deg: [0.0, 0.0, 0.0]}");
+  EXPECT_TRUE(
+      fails_with(e, "arms[0].joints[2].origin.rpy_deg", "give either rpy or rpy_deg, not both"));
+  // radians are read as radians
+  const Model model = parse_model(
+      edit("rpy_deg: [0.0, 90.0, 0.0]", "rpy: [0.0, 1.5707963267948966, 0.0]").text, "x.yaml");
+  EXPECT_TRUE(model.joints[0].origin_R.isApprox(default_model().joints[0].origin_R));
+}
+
+TEST(ModelIoError, MoreThanOneDocument) {
+  EXPECT_TRUE(fails_with(kSmall + "---\nname: other\n", "", line_of(kSmall, "tip:") + 2,
+                         "more than one YAML document"));
+}
+
+TEST(ModelIoError, UnreadableFile) {
+  const std::string path = "/nonexistent/dir/model.yaml";
+  try {
+    load_model(path);
+    FAIL() << "no throw";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_NE(std::string(e.what()).find(path + ": cannot read the model file"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(ModelIoError, FileErrorsNameThePath) {
+  const std::string path = ::testing::TempDir() + "uvms_bad_model.yaml";
+  const Edited e = edit("mass: 1.40", "mass: -1.40");
+  std::ofstream(path) << e.text;
+  try {
+    load_model(path);
+    FAIL() << "no throw";
+  } catch (const InputError& err) {
+    EXPECT_EQ(std::string(err.what())
+                  .rfind(path + ":" + std::to_string(e.line) +
+                             ": arms[0].joints[2].link.mass: must be > 0",
+                         0),
+              0u)
+        << err.what();
+  }
+}
+
+TEST(InputError, MessageFormat) {
+  EXPECT_STREQ(InputError("f.yaml", 3, "a.b", "bad").what(), "f.yaml:3: a.b: bad");
+  EXPECT_STREQ(InputError("f.yaml", 0, "a.b", "bad").what(), "f.yaml: a.b: bad");
+  EXPECT_STREQ(InputError("f.yaml", 7, "", "bad").what(), "f.yaml:7: bad");
+  EXPECT_STREQ(InputError("f.yaml", 0, "", "bad").what(), "f.yaml: bad");
+  const InputError e("f.yaml", 3, "a.b", "bad");
+  EXPECT_EQ(e.file(), "f.yaml");
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_EQ(e.key(), "a.b");
+}
+
+}  // namespace
+}  // namespace uvms

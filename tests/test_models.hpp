@@ -1,0 +1,18 @@
+#pragma once
+// The models every physics test runs on: the paper's robot and the variants in tests/models/.
+
+#include <string>
+#include <vector>
+
+#include "uvms/model/model.hpp"
+
+namespace uvms::test {
+
+/// "paper_uvms" is the built-in default model; any other name loads
+/// tests/models/NAME.yaml. Throws InputError if the model is missing or invalid.
+Model load_test_model(const std::string& name);
+
+/// {"paper_uvms", "single_arm_5dof", "three_arms"}.
+std::vector<std::string> test_model_names();
+
+}  // namespace uvms::test
