@@ -27,9 +27,11 @@ set(UVMS_EMBEDDED_ENTRIES "")
 foreach(model_file IN LISTS UVMS_BUILTIN_MODELS)
   get_filename_component(model_name ${model_file} NAME_WE)
   file(READ ${model_file} model_text)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${model_file})
   string(APPEND UVMS_EMBEDDED_ENTRIES "    {\"${model_name}\", R\"uvms_embedded(${model_text})uvms_embedded\"},\n")
 endforeach()
 configure_file(cmake/embedded_models.cpp.in ${PROJECT_BINARY_DIR}/generated/embedded_models.cpp @ONLY)
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/include/uvms/version.hpp @ONLY)
 
 # ---- library --------------------------------------------------------------------------------
 file(GLOB_RECURSE UVMS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
@@ -37,6 +39,7 @@ add_library(uvms ${UVMS_SOURCES} ${PROJECT_BINARY_DIR}/generated/embedded_models
 add_library(uvms::uvms ALIAS uvms)
 target_include_directories(uvms PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(uvms PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_features(uvms PUBLIC cxx_std_20)
@@ -63,6 +66,8 @@ install(TARGETS uvms EXPORT uvmsTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/uvms DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/generated/include/uvms/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/uvms)
 install(DIRECTORY models DESTINATION ${CMAKE_INSTALL_DATADIR}/uvms)
 install(EXPORT uvmsTargets NAMESPACE uvms:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uvms)
 configure_package_config_file(cmake/uvmsConfig.cmake.in ${PROJECT_BINARY_DIR}/uvmsConfig.cmake

@@ -21,9 +21,9 @@
 #include "uvms/hydrodynamics/external_forces.hpp"
 #include "uvms/io/model_io.hpp"
 #include "uvms/io/state_io.hpp"
+#include "uvms/math/rotation.hpp"
 #include "uvms/model/data.hpp"
 #include "uvms/model/error.hpp"
-#include "uvms/model/rotation.hpp"
 #include "uvms/momentum/momentum.hpp"
 
 namespace uvms::app {

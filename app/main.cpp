@@ -6,10 +6,9 @@
 
 #include "commands.hpp"
 #include "uvms/model/error.hpp"
+#include "uvms/version.hpp"
 
 namespace {
-
-constexpr const char* kVersion = "0.1.0";  // keep equal to project(VERSION) in CMakeLists.txt
 
 // exit codes: 0 success, 1 any other failure, 2 bad input; CLI11's own codes for bad arguments
 constexpr int kExitFailure = 1;
@@ -21,7 +20,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "Underwater vehicle-manipulator system simulation (Bin Ambar, Sagara & Takemura 2015)",
       "uvms"};
-  app.set_version_flag("--version", kVersion);
+  app.set_version_flag("--version", uvms::kVersion);
   app.require_subcommand(1);
   uvms::app::add_model_check(app);
   uvms::app::add_dynamics(app);

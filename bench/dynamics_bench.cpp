@@ -8,10 +8,10 @@
 #include "uvms/dynamics/forward_dynamics.hpp"
 #include "uvms/dynamics/inverse_dynamics.hpp"
 #include "uvms/dynamics/mass_matrix.hpp"
-#include "uvms/dynamics/tree_cholesky.hpp"
 #include "uvms/hydrodynamics/external_forces.hpp"
 #include "uvms/io/model_io.hpp"
 #include "uvms/kinematics/kinematics.hpp"
+#include "uvms/math/tree_cholesky.hpp"
 #include "uvms/momentum/momentum.hpp"
 #include "uvms/simulation/integrator.hpp"
 
@@ -91,7 +91,8 @@ void BM_ForwardDynamicsNoDrag(benchmark::State& st) {
   size_t n = 0;
   for (auto _ : st) {
     const size_t k = n++ % 64;
-    benchmark::DoNotOptimize(uvms::forward_dynamics(model, f.data, f.states[k], f.inputs[k]).data());
+    benchmark::DoNotOptimize(
+        uvms::forward_dynamics(model, f.data, f.states[k], f.inputs[k]).data());
     benchmark::ClobberMemory();
   }
 }

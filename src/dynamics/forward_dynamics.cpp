@@ -5,9 +5,9 @@
 
 #include "uvms/dynamics/inverse_dynamics.hpp"
 #include "uvms/dynamics/mass_matrix.hpp"
-#include "uvms/dynamics/tree_cholesky.hpp"
 #include "uvms/hydrodynamics/external_forces.hpp"
 #include "uvms/kinematics/kinematics.hpp"
+#include "uvms/math/tree_cholesky.hpp"
 #include "uvms/momentum/momentum.hpp"
 
 namespace uvms {

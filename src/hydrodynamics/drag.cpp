@@ -99,8 +99,8 @@ void box_drag(const Body& base, double rho, const Vec3& v, const Vec3& omega, Ve
     // normal to i spans L_j across the lever and L_k along the axis, so
     // n_k = −(ρ/2) |ω_k| ω_k L_k (C_i L_j⁴ + C_j L_i⁴) / 32
     const int i = (k + 1) % 3, j = (k + 2) % 3;
-    moment[k] = -0.5 * rho * std::abs(omega[k]) * omega[k] * Ls[k] * (Cd[i] * L4[j] + Cd[j] * L4[i]) /
-                32.0;
+    moment[k] =
+        -0.5 * rho * std::abs(omega[k]) * omega[k] * Ls[k] * (Cd[i] * L4[j] + Cd[j] * L4[i]) / 32.0;
   }
 }
 

@@ -13,8 +13,8 @@
 
 #include "../model/checks.hpp"
 #include "text_file.hpp"
+#include "uvms/math/rotation.hpp"
 #include "uvms/model/error.hpp"
-#include "uvms/model/rotation.hpp"
 
 namespace uvms {
 

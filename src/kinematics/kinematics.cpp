@@ -4,7 +4,7 @@
 #include <Eigen/Geometry>
 #include <cassert>
 
-#include "uvms/model/rotation.hpp"
+#include "uvms/math/rotation.hpp"
 
 namespace uvms {
 

@@ -1,7 +1,7 @@
 // Momentum with added mass (eq. 4-8), about the inertial origin in Σ_I.
 #include "uvms/momentum/momentum.hpp"
 
-#include "uvms/model/rotation.hpp"
+#include "uvms/math/rotation.hpp"
 
 namespace uvms {
 
@@ -56,7 +56,8 @@ void momentum_matrices(const Model& model, Data& data) {
         d1 += Mkr;
         d2 += bj.I_T * bi.k + bj.r.cross(Mkr);
       }
-      data.D.col(i) << d1, d2;
+      data.D.col(i).head<3>() = d1;
+      data.D.col(i).tail<3>() = d2;
     }
   }
 }

@@ -53,14 +53,13 @@ void rk4_step(const Model& model, Data& data, Rk4Workspace& work, State& state,
   const double h6 = h / 6.0;
   state.r0 += h6 * (work.zeta[0].head<3>() + 2.0 * work.zeta[1].head<3>() +
                     2.0 * work.zeta[2].head<3>() + work.zeta[3].head<3>());
-  state.q0.coeffs() = (state.q0.coeffs() +
-                       h6 * (work.q_dot[0] + 2.0 * work.q_dot[1] + 2.0 * work.q_dot[2] +
-                             work.q_dot[3]))
+  state.q0.coeffs() = (state.q0.coeffs() + h6 * (work.q_dot[0] + 2.0 * work.q_dot[1] +
+                                                 2.0 * work.q_dot[2] + work.q_dot[3]))
                           .normalized();
   state.phi += h6 * (work.zeta[0].tail(nj) + 2.0 * work.zeta[1].tail(nj) +
                      2.0 * work.zeta[2].tail(nj) + work.zeta[3].tail(nj));
-  state.zeta += h6 * (work.zeta_dot[0] + 2.0 * work.zeta_dot[1] + 2.0 * work.zeta_dot[2] +
-                      work.zeta_dot[3]);
+  state.zeta +=
+      h6 * (work.zeta_dot[0] + 2.0 * work.zeta_dot[1] + 2.0 * work.zeta_dot[2] + work.zeta_dot[3]);
 }
 
 }  // namespace uvms

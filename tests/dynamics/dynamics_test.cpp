@@ -192,8 +192,7 @@ TEST_P(DynamicsOnModel, Rk4ConvergesWithFourthOrder) {
   EXPECT_LT(ratio, 18.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllModels, DynamicsOnModel,
-                         ::testing::ValuesIn(test::test_model_names()));
+INSTANTIATE_TEST_SUITE_P(AllModels, DynamicsOnModel, ::testing::ValuesIn(test::test_model_names()));
 
 // a single body in ideal fluid, translating without turning: Kirchhoff's equations give the
 // Munk moment (M_T v) × v, which turns it (I_T ω̇ = (M_T v) × v at ω = 0)

@@ -50,10 +50,10 @@ void expect_matches_reference(const Vec3& w0, const Vec3& w1, double L) {
   Vec3 J0, J1, R0, R1;
   strip_integrals(w0, w1, L, J0, J1);
   reference_integrals(w0, w1, L, R0, R1);
-  EXPECT_LT(test::relative_error(J0, R0, 1e-300), 1e-6) << "w0 " << w0.transpose() << " w1 "
-                                                       << w1.transpose();
-  EXPECT_LT(test::relative_error(J1, R1, 1e-300), 1e-6) << "w0 " << w0.transpose() << " w1 "
-                                                       << w1.transpose();
+  EXPECT_LT(test::relative_error(J0, R0, 1e-300), 1e-6)
+      << "w0 " << w0.transpose() << " w1 " << w1.transpose();
+  EXPECT_LT(test::relative_error(J1, R1, 1e-300), 1e-6)
+      << "w0 " << w0.transpose() << " w1 " << w1.transpose();
 }
 
 TEST(StripIntegrals, MatchReferenceForGenericFlows) {

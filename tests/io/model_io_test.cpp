@@ -12,8 +12,8 @@
 #include <string>
 
 #include "test_models.hpp"
+#include "uvms/math/rotation.hpp"
 #include "uvms/model/error.hpp"
-#include "uvms/model/rotation.hpp"
 
 namespace uvms {
 namespace {

@@ -11,8 +11,8 @@
 #include <string>
 
 #include "uvms/io/model_io.hpp"
+#include "uvms/math/rotation.hpp"
 #include "uvms/model/error.hpp"
-#include "uvms/model/rotation.hpp"
 
 namespace uvms {
 namespace {

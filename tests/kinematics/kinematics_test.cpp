@@ -6,7 +6,7 @@
 
 #include "test_models.hpp"
 #include "test_util.hpp"
-#include "uvms/model/rotation.hpp"
+#include "uvms/math/rotation.hpp"
 
 namespace uvms {
 namespace {

@@ -8,7 +8,7 @@
 #include "test_util.hpp"
 #include "uvms/dynamics/mass_matrix.hpp"
 #include "uvms/kinematics/kinematics.hpp"
-#include "uvms/model/rotation.hpp"
+#include "uvms/math/rotation.hpp"
 
 namespace uvms {
 namespace {

@@ -22,7 +22,7 @@ void forward_velocities(const Model& model, Data& data, const State& state);
 /// The end-tip Jacobians of eq. 3, ν_e = A ν_0 + B φ̇^*, for arm `arm`:
 /// A = [[E₃, −(p̃_e − r̃_0)], [0, E₃]] (6 × 6) and B = [b_1 … b_n] (6 × n_arm) with
 /// b_i = [k_i × (p_e − p_i); k_i]. Needs forward_kinematics.
-void arm_jacobians(const Model& model, const Data& data, int arm,
-                   Eigen::Ref<Mat6> A, Eigen::Ref<Eigen::MatrixXd> B);
+void arm_jacobians(const Model& model, const Data& data, int arm, Eigen::Ref<Mat6> A,
+                   Eigen::Ref<Eigen::MatrixXd> B);
 
 }  // namespace uvms

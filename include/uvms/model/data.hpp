@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "uvms/dynamics/tree_cholesky.hpp"
+#include "uvms/math/tree_cholesky.hpp"
 #include "uvms/model/model.hpp"
 
 namespace uvms {
@@ -41,7 +41,7 @@ struct BodyData {
   // inverse_dynamics
   Vec3 omega_dot = Vec3::Zero();  ///< ω̇_i
   Vec3 a = Vec3::Zero();          ///< r̈_i
-  Vec6 f = Vec6::Zero();  ///< wrench the parent transmits to the subtree, about the origin
+  Vec6 f = Vec6::Zero();          ///< wrench the parent transmits to the subtree, about the origin
 };
 
 /// Workspace for one Model.

@@ -8,16 +8,12 @@
 /// name says otherwise; SI units throughout.
 
 #include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
-namespace uvms {
+#include "uvms/math/types.hpp"
 
-using Vec3 = Eigen::Vector3d;
-using Mat3 = Eigen::Matrix3d;
-using Vec6 = Eigen::Matrix<double, 6, 1>;
-using Mat6 = Eigen::Matrix<double, 6, 6>;
+namespace uvms {
 
 /// Which physical effects the dynamics include (each one can be switched off for studies and
 /// cross-checks; the model file and `uvms dynamics --no-...` set them).
@@ -30,9 +26,9 @@ struct Effects {
 
 /// Fluid and gravity (design §1: NED, g along +z).
 struct Environment {
-  double fluid_density = 1000.0;       ///< ρ, kg/m³
-  Vec3 gravity{0.0, 0.0, 9.81};        ///< g in Σ_I, m/s²
-  Vec3 current{0.0, 0.0, 0.0};         ///< constant water velocity in Σ_I, m/s
+  double fluid_density = 1000.0;  ///< ρ, kg/m³
+  Vec3 gravity{0.0, 0.0, 9.81};   ///< g in Σ_I, m/s²
+  Vec3 current{0.0, 0.0, 0.0};    ///< constant water velocity in Σ_I, m/s
 };
 
 /// Geometry used by the drag model: a box for the vehicle, a cylinder for a link.
@@ -45,33 +41,33 @@ struct Body {
   int arm = -1;     ///< arm index; -1 for the vehicle
 
   // rigid body, in the body frame
-  double mass = 0.0;         ///< kg
+  double mass = 0.0;            ///< kg
   Mat3 inertia = Mat3::Zero();  ///< about the centre of mass, kg m²
-  Vec3 com = Vec3::Zero();   ///< a_g: centre of mass, m (zero for the vehicle by convention)
+  Vec3 com = Vec3::Zero();      ///< a_g: centre of mass, m (zero for the vehicle by convention)
 
   // hydrostatics and added mass, in the body frame
-  double volume = 0.0;             ///< displaced volume V, m³
-  Vec3 cob = Vec3::Zero();         ///< a_b: centre of buoyancy, m
+  double volume = 0.0;                ///< displaced volume V, m³
+  Vec3 cob = Vec3::Zero();            ///< a_b: centre of buoyancy, m
   Mat3 added_mass = Mat3::Zero();     ///< M_a, referenced at the centre of mass, kg
   Mat3 added_inertia = Mat3::Zero();  ///< I_a, about the centre of mass, kg m²
 
   // drag geometry
   Shape shape = Shape::kBox;
-  Vec3 box = Vec3::Zero();          ///< box edge lengths along x, y, z (vehicle), m
+  Vec3 box = Vec3::Zero();                ///< box edge lengths along x, y, z (vehicle), m
   Vec3 drag_coefficients = Vec3::Zero();  ///< C_D per axis (box) or C_D in [0] (cylinder)
-  Vec3 tip = Vec3::Zero();          ///< cylinder end point, frame origin to tip (link), m
-  double diameter = 0.0;            ///< cylinder diameter D (link), m
+  Vec3 tip = Vec3::Zero();                ///< cylinder end point, frame origin to tip (link), m
+  double diameter = 0.0;                  ///< cylinder diameter D (link), m
 };
 
 /// The revolute joint that moves body `body` relative to its parent (URDF-like, design §1).
 struct Joint {
   std::string name;
-  int body = 0;                       ///< the child body it moves
-  Vec3 origin_xyz = Vec3::Zero();     ///< joint frame origin in the parent's frame, m
-  Mat3 origin_R = Mat3::Identity();   ///< joint frame orientation in the parent's frame
-  Vec3 axis{0.0, 0.0, 1.0};           ///< unit rotation axis in the joint frame
-  double torque_limit = 0.0;          ///< servo torque limit, N m (> 0)
-  double speed_limit = 0.0;           ///< servo speed limit, rad/s (> 0)
+  int body = 0;                      ///< the child body it moves
+  Vec3 origin_xyz = Vec3::Zero();    ///< joint frame origin in the parent's frame, m
+  Mat3 origin_R = Mat3::Identity();  ///< joint frame orientation in the parent's frame
+  Vec3 axis{0.0, 0.0, 1.0};          ///< unit rotation axis in the joint frame
+  double torque_limit = 0.0;         ///< servo torque limit, N m (> 0)
+  double speed_limit = 0.0;          ///< servo speed limit, rad/s (> 0)
 };
 
 /// A chain of joints from the vehicle to an end-tip.
@@ -84,8 +80,8 @@ struct Arm {
 /// Thrust as a function of amplifier voltage: F = a₂v² + a₁v + a₀ on each side of a dead band
 /// (design §2, Yamada & Sagara 2002).
 struct ThrustCurve {
-  double dead_band = 1.2;                  ///< V: |v| ≤ dead_band gives no thrust
-  double max_voltage = 4.0;                ///< V: |v| is limited to this
+  double dead_band = 1.2;                          ///< V: |v| ≤ dead_band gives no thrust
+  double max_voltage = 4.0;                        ///< V: |v| is limited to this
   Eigen::Vector3d forward{1.341, -1.363, -0.026};  ///< [a₂, a₁, a₀] for v > dead_band, N
   Eigen::Vector3d reverse{-0.763, -0.835, 0.019};  ///< [a₂, a₁, a₀] for v < −dead_band, N
 
@@ -110,8 +106,8 @@ struct Model {
   std::string name;
   Environment environment;
   Effects effects;
-  std::vector<Body> bodies;      ///< bodies[0] is the vehicle; links follow in tree order
-  std::vector<Joint> joints;     ///< joints[j] moves bodies[j + 1]
+  std::vector<Body> bodies;   ///< bodies[0] is the vehicle; links follow in tree order
+  std::vector<Joint> joints;  ///< joints[j] moves bodies[j + 1]
   std::vector<Arm> arms;
   std::vector<Thruster> thrusters;
   /// Joint angles at which `uvms model check` reports trim and end-tip positions (model key
@@ -130,7 +126,7 @@ struct Model {
 };
 
 /// Checks the internal consistency of a model built in code (sizes, indices, positive masses,
-/// positive definite inertias, unit axes, finite values). Throws uvms::ModelError naming the
+/// positive definite inertias, unit axes, finite values). Throws uvms::InputError naming the
 /// offending body or joint; the file loader gives file/line messages of its own first.
 void validate(const Model& model);
 

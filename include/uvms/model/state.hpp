@@ -12,7 +12,7 @@
 namespace uvms {
 
 struct State {
-  Vec3 r0 = Vec3::Zero();                                ///< base CoM in Σ_I, m
+  Vec3 r0 = Vec3::Zero();                                  ///< base CoM in Σ_I, m
   Eigen::Quaterniond q0 = Eigen::Quaterniond::Identity();  ///< ^I R_0 as a unit quaternion
   Eigen::VectorXd phi;   ///< joint angles, rad (arms in model order)
   Eigen::VectorXd zeta;  ///< [ṙ_0; ω_0; φ̇] (6 + njoints), Σ_I, m/s and rad/s

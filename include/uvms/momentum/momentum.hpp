@@ -2,8 +2,8 @@
 /// \file
 /// Momentum of the vehicle-manipulator system with added mass (eq. 4-8).
 ///
-/// Every body i carries M_T,i = m_i E₃ + R_i M_a,i R_iᵀ and I_T,i = R_i (I_i + I_a,i) R_iᵀ about its
-/// CoM. The momentum is η = Σ M_T,i ṙ_i and μ = Σ (I_T,i ω_i + r_i × M_T,i ṙ_i), both about the
+/// Every body i carries M_T,i = m_i E₃ + R_i M_a,i R_iᵀ and I_T,i = R_i (I_i + I_a,i) R_iᵀ about
+/// its CoM. The momentum is η = Σ M_T,i ṙ_i and μ = Σ (I_T,i ω_i + r_i × M_T,i ṙ_i), both about the
 /// inertial origin, and s = [η; μ] = C ν_0 + D φ̇ (eq. 8).
 ///
 /// Eq. 8 as printed mixes two reference points: c21's −r̃_0 M_T0 has the wrong sign for eq. 5, and

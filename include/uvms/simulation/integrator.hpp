@@ -14,10 +14,10 @@ namespace uvms {
 /// Workspace for rk4_step (sized once; the step allocates nothing).
 struct Rk4Workspace {
   explicit Rk4Workspace(const Model& model);
-  State stage;                     ///< the state at which a stage is evaluated
-  Eigen::VectorXd zeta[4];         ///< ζ at the four stages (gives ṙ_0 and φ̇)
-  Eigen::Vector4d q_dot[4];        ///< quaternion rates (x, y, z, w) at the four stages
-  Eigen::VectorXd zeta_dot[4];     ///< ζ̇ at the four stages
+  State stage;                  ///< the state at which a stage is evaluated
+  Eigen::VectorXd zeta[4];      ///< ζ at the four stages (gives ṙ_0 and φ̇)
+  Eigen::Vector4d q_dot[4];     ///< quaternion rates (x, y, z, w) at the four stages
+  Eigen::VectorXd zeta_dot[4];  ///< ζ̇ at the four stages
 };
 
 /// One RK4 step of length h with u held constant over the step.

@@ -3,7 +3,7 @@
 /// Rotation helpers for the roll-pitch-yaw convention of design §1:
 /// ^I R = Rz(ψ_y) Ry(ψ_p) Rx(ψ_r), and eq. 14's S_ψ (with the paper's typesetting corrected).
 
-#include "uvms/model/model.hpp"
+#include "uvms/math/types.hpp"
 
 namespace uvms {
 

@@ -1,5 +1,5 @@
 // Tree-sparse Cholesky M = Lᵀ L (Featherstone 2005), no fill-in.
-#include "uvms/dynamics/tree_cholesky.hpp"
+#include "uvms/math/tree_cholesky.hpp"
 
 #include <cassert>
 #include <cmath>

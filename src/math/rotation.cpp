@@ -1,5 +1,5 @@
 // Rotation helpers for the roll-pitch-yaw convention of design §1 and eq. 14.
-#include "uvms/model/rotation.hpp"
+#include "uvms/math/rotation.hpp"
 
 #include <algorithm>
 #include <cmath>

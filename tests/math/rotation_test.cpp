@@ -1,5 +1,5 @@
 // Roll-pitch-yaw convention and eq. 14's S_ψ (design §1).
-#include "uvms/model/rotation.hpp"
+#include "uvms/math/rotation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,10 +12,10 @@ namespace {
 
 TEST(Rotation, RpyMatrixIsRzRyRx) {
   const Vec3 rpy(0.3, -0.7, 2.1);
-  const Mat3 expected = (Eigen::AngleAxisd(rpy[2], Vec3::UnitZ()) *
-                         Eigen::AngleAxisd(rpy[1], Vec3::UnitY()) *
-                         Eigen::AngleAxisd(rpy[0], Vec3::UnitX()))
-                            .toRotationMatrix();
+  const Mat3 expected =
+      (Eigen::AngleAxisd(rpy[2], Vec3::UnitZ()) * Eigen::AngleAxisd(rpy[1], Vec3::UnitY()) *
+       Eigen::AngleAxisd(rpy[0], Vec3::UnitX()))
+          .toRotationMatrix();
   EXPECT_LT((rpy_to_matrix(rpy) - expected).norm(), 1e-14);
 }
 
