@@ -186,9 +186,9 @@ void BM_StageCholeskySolve(benchmark::State& st) {
   Eigen::VectorXd x = f.inputs[0];
   for (auto _ : st) {
     f.data.L = f.data.M;
-    uvms::tree_cholesky_factor(f.data.tree, f.data.L);
+    uvms::tree_ldlt_factor(f.data.tree, f.data.L);
     x = f.inputs[0];
-    uvms::tree_cholesky_solve(f.data.tree, f.data.L, x);
+    uvms::tree_ldlt_solve(f.data.tree, f.data.L, x);
     benchmark::DoNotOptimize(x.data());
     benchmark::ClobberMemory();
   }

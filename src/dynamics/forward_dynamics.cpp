@@ -26,8 +26,8 @@ const Eigen::VectorXd& forward_dynamics(const Model& model, Data& data, const St
   mass_matrix(model, data);
   data.L = data.M;
   data.zeta_dot = u - data.bias;
-  if (tree_cholesky_factor(data.tree, data.L)) {
-    tree_cholesky_solve(data.tree, data.L, data.zeta_dot);
+  if (tree_ldlt_factor(data.tree, data.L)) {
+    tree_ldlt_solve(data.tree, data.L, data.zeta_dot);
   } else {
     data.zeta_dot.setConstant(std::numeric_limits<double>::quiet_NaN());
   }

@@ -1,12 +1,13 @@
 #pragma once
 /// \file
-/// Cholesky factorization M = Lᵀ L of a mass matrix with the sparsity of a kinematic tree
-/// (Featherstone 2005, "Efficient factorization of the joint-space inertia matrix for branched
-/// kinematic trees"). With parent[k] the parent of coordinate k (−1 at the root, parent[k] < k),
-/// M(i, j) ≠ 0 only if one of i, j is an ancestor of the other, and the factor has the same
-/// pattern: no fill-in. It costs O(Σ depth²) instead of O(n³/3); for the dual-arm robot the two
-/// arms never couple. The vehicle's six coordinates form a chain at the root, so its 6 × 6
-/// block is factorized densely.
+/// Cholesky factorization M = Lᵀ D L (L unit lower triangular, D diagonal) of a mass matrix with
+/// the sparsity of a kinematic tree (Featherstone 2005, "Efficient factorization of the
+/// joint-space inertia matrix for branched kinematic trees", the LTDL form). With parent[k] the
+/// parent of coordinate k (−1 at the root, parent[k] < k), M(i, j) ≠ 0 only if one of i, j is an
+/// ancestor of the other, and the factor has the same pattern: no fill-in. It costs O(Σ depth²)
+/// instead of O(n³/3), and needs no square roots; for the dual-arm robot the two arms never
+/// couple. The vehicle's six coordinates form a chain at the root, so its 6 × 6 block is
+/// factorized densely.
 
 #include <Eigen/Core>
 #include <vector>
@@ -26,13 +27,13 @@ struct TreeSparsity {
   std::vector<int> ancestors;  ///< nearest first
 };
 
-/// Factorizes the symmetric positive definite `M` in place into the lower-triangular L with
-/// M = Lᵀ L (only entries (k, i) with i an ancestor of k, or i = k, are read and written).
+/// Factorizes the symmetric positive definite `M` in place: afterwards M(k, i), i an ancestor of
+/// k, holds L(k, i) and M(k, k) holds D(k) (only those entries are read and written).
 /// Returns false, leaving `M` partly overwritten, if a pivot is not positive.
-bool tree_cholesky_factor(const TreeSparsity& tree, Eigen::Ref<Eigen::MatrixXd> M);
+bool tree_ldlt_factor(const TreeSparsity& tree, Eigen::Ref<Eigen::MatrixXd> M);
 
-/// Solves Lᵀ L x = b in place (x holds b on entry), with L from tree_cholesky_factor.
-void tree_cholesky_solve(const TreeSparsity& tree, const Eigen::Ref<const Eigen::MatrixXd>& L,
-                         Eigen::Ref<Eigen::VectorXd> x);
+/// Solves Lᵀ D L x = b in place (x holds b on entry), with the factor from tree_ldlt_factor.
+void tree_ldlt_solve(const TreeSparsity& tree, const Eigen::Ref<const Eigen::MatrixXd>& LD,
+                     Eigen::Ref<Eigen::VectorXd> x);
 
 }  // namespace uvms

@@ -59,7 +59,7 @@ struct Data {
   Eigen::VectorXd bias;      ///< N(q, ζ) ζ + f_D, nv
   Eigen::VectorXd tau;       ///< inverse_dynamics output u, nv
   Eigen::VectorXd zeta_dot;  ///< forward_dynamics output, nv
-  Eigen::MatrixXd L;         ///< tree Cholesky factor of M (M = Lᵀ L), see tree_cholesky.hpp
+  Eigen::MatrixXd L;         ///< tree Cholesky factor of M = Lᵀ D L (L below, D on the diagonal)
 
   // structure derived from the model
   TreeSparsity tree;  ///< ancestors of each generalized coordinate (vehicle's six as a chain)
