@@ -21,15 +21,21 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
-# ---- embedded built-in models ---------------------------------------------------------------
-file(GLOB UVMS_BUILTIN_MODELS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/models/*.yaml)
-set(UVMS_EMBEDDED_ENTRIES "")
-foreach(model_file IN LISTS UVMS_BUILTIN_MODELS)
-  get_filename_component(model_name ${model_file} NAME_WE)
-  file(READ ${model_file} model_text)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${model_file})
-  string(APPEND UVMS_EMBEDDED_ENTRIES "    {\"${model_name}\", R\"uvms_embedded(${model_text})uvms_embedded\"},\n")
-endforeach()
+# ---- embedded built-in models and scenarios -------------------------------------------------
+# every models/*.yaml and scenarios/*.yaml is compiled into the library as a raw string
+function(uvms_embed_yaml dir out_var)
+  file(GLOB files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${dir}/*.yaml)
+  set(entries "")
+  foreach(file IN LISTS files)
+    get_filename_component(name ${file} NAME_WE)
+    file(READ ${file} text)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+    string(APPEND entries "    {\"${name}\", R\"uvms_embedded(${text})uvms_embedded\"},\n")
+  endforeach()
+  set(${out_var} "${entries}" PARENT_SCOPE)
+endfunction()
+uvms_embed_yaml(models UVMS_EMBEDDED_ENTRIES)
+uvms_embed_yaml(scenarios UVMS_EMBEDDED_SCENARIOS)
 configure_file(cmake/embedded_models.cpp.in ${PROJECT_BINARY_DIR}/generated/embedded_models.cpp @ONLY)
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/include/uvms/version.hpp @ONLY)
 
@@ -68,7 +74,7 @@ install(TARGETS uvms EXPORT uvmsTargets
 install(DIRECTORY include/uvms DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${PROJECT_BINARY_DIR}/generated/include/uvms/version.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/uvms)
-install(DIRECTORY models DESTINATION ${CMAKE_INSTALL_DATADIR}/uvms)
+install(DIRECTORY models scenarios DESTINATION ${CMAKE_INSTALL_DATADIR}/uvms)
 install(EXPORT uvmsTargets NAMESPACE uvms:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uvms)
 configure_package_config_file(cmake/uvmsConfig.cmake.in ${PROJECT_BINARY_DIR}/uvmsConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uvms)

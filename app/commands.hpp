@@ -22,4 +22,9 @@ void add_model_check(CLI::App& app);
 /// the kinetic energy, the drag power and the end-tip poses at one state.
 void add_dynamics(CLI::App& app);
 
+/// `uvms run [SCENARIO] [--out DIR] [--set KEY=VALUE]... [--quiet]` (run_command.cpp): runs a
+/// scenario (design §6-7), writes DIR/log.csv and DIR/summary.json and prints the metrics beside
+/// the paper's bands; exits non-zero only for an invalid scenario.
+void add_run(CLI::App& app);
+
 }  // namespace uvms::app

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   uvms::app::add_model_check(app);
   uvms::app::add_dynamics(app);
+  uvms::app::add_run(app);
 
   // the subcommands run inside parse(), so their exceptions arrive here too
   try {

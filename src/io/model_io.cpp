@@ -4,13 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <algorithm>
-#include <cctype>
-#include <charconv>
-#include <cmath>
-#include <initializer_list>
 #include <map>
-#include <numbers>
 #include <optional>
 #include <utility>
 
@@ -18,6 +12,7 @@
 #include "text_file.hpp"
 #include "uvms/math/rotation.hpp"
 #include "uvms/model/error.hpp"
+#include "yaml_reader.hpp"
 
 namespace uvms {
 
@@ -29,218 +24,10 @@ extern const int kNumEmbeddedModels;
 
 namespace {
 
-using detail::format_number;
-
-constexpr double kUnitTolerance = 1e-6;  // |‖n‖ − 1| allowed for axes and directions
-constexpr double kDegToRad = std::numbers::pi / 180.0;
-
-/// A node of the file with its dotted key path and 1-based line, for error messages.
-struct Field {
-  YAML::Node node;
-  std::string path;
-  int line = 0;
-};
-
-/// What a number must satisfy besides being finite.
-enum class Sign { kAny, kPositive, kNonNegative };
-
-std::string join(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "." + key;
-}
-
-// 1-based line of a node, or `fallback` for an empty value (yaml-cpp marks it on the next line)
-int line_of(const YAML::Node& node, int fallback) {
-  if (node.IsNull()) return fallback;
-  const int line = node.Mark().line;
-  return line >= 0 ? line + 1 : fallback;
-}
-
-// a quoted scalar or one tagged !!str: text even if it looks like a number
-bool is_string(const YAML::Node& node) {
-  return node.Tag() == "!" || node.Tag() == "tag:yaml.org,2002:str";
-}
-
-// what the node is, for "expected X, got Y"
-std::string describe(const YAML::Node& node) {
-  switch (node.Type()) {
-    case YAML::NodeType::Map:
-      return "a map";
-    case YAML::NodeType::Sequence:
-      return "a list of " + std::to_string(node.size());
-    case YAML::NodeType::Scalar:
-      return "'" + node.Scalar() + "'";
-    default:
-      return "nothing (empty value)";
-  }
-}
-
-/// Reads the nodes of one model file; every error names the source, the key path and the line.
-class Reader {
- public:
-  explicit Reader(const std::string& source) : source_(source) {}
-
-  [[noreturn]] void fail(int line, const std::string& key, const std::string& what) const {
-    throw InputError(source_, line, key, what);
-  }
-  [[noreturn]] void fail(const Field& f, const std::string& what) const {
-    fail(f.line, f.path, what);
-  }
-
-  /// Checks that `f` is a map whose keys are all in `allowed`, each given once.
-  void require_keys(const Field& f, std::initializer_list<const char*> allowed) const {
-    std::string list;
-    for (const char* key : allowed) list += (list.empty() ? "" : ", ") + std::string(key);
-    if (!f.node.IsMap()) fail(f, "expected a map (keys " + list + "), got " + describe(f.node));
-    std::map<std::string, int> seen;
-    for (const auto& kv : f.node) {
-      const int line = line_of(kv.first, f.line);
-      if (!kv.first.IsScalar()) fail(line, f.path, "a key must be a plain name");
-      const std::string& key = kv.first.Scalar();
-      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
-        fail(line, join(f.path, key), "unknown key (allowed here: " + list + ")");
-      }
-      if (auto [it, fresh] = seen.emplace(key, line); !fresh) {
-        fail(line, join(f.path, key),
-             "duplicate key (first given at line " + std::to_string(it->second) + ")");
-      }
-    }
-  }
-
-  /// The value of `key` in map `f`, if given.
-  std::optional<Field> find(const Field& f, const std::string& key) const {
-    for (const auto& kv : f.node) {
-      if (kv.first.IsScalar() && kv.first.Scalar() == key) {
-        return Field{kv.second, join(f.path, key), line_of(kv.first, f.line)};
-      }
-    }
-    return std::nullopt;
-  }
-
-  /// Throws "missing required key" for `key` of map `f`, with an optional hint.
-  [[noreturn]] void missing(const Field& f, const std::string& key,
-                            const std::string& hint = "") const {
-    fail(f.line, join(f.path, key), "missing required key" + hint);
-  }
-
-  /// The value of the required `key` in map `f`.
-  Field child(const Field& f, const std::string& key) const {
-    if (auto c = find(f, key)) return *c;
-    missing(f, key);
-  }
-
-  /// The elements of list `f`, each with its path `f[i]`.
-  std::vector<Field> elements(const Field& f) const {
-    if (!f.node.IsSequence()) fail(f, "expected a list, got " + describe(f.node));
-    std::vector<Field> out;
-    for (std::size_t i = 0; i < f.node.size(); ++i) {
-      const YAML::Node element = f.node[i];
-      out.push_back({element, f.path + "[" + std::to_string(i) + "]", line_of(element, f.line)});
-    }
-    return out;
-  }
-
-  /// A finite number (plain, unquoted YAML scalar), with the given sign.
-  double read_number(const Field& f, Sign sign = Sign::kAny) const {
-    if (!f.node.IsScalar()) fail(f, "expected a number, got " + describe(f.node));
-    const std::string& text = f.node.Scalar();
-    if (is_string(f.node)) fail(f, "expected a number, got the string \"" + text + "\"");
-    const std::string lower = to_lower(text);
-    if (lower == ".nan" || lower == ".inf" || lower == "+.inf" || lower == "-.inf") {
-      fail(f, "must be a finite number, got " + text);
-    }
-    double x = 0.0;
-    // from_chars takes no leading '+', which YAML allows
-    const bool plus = text.starts_with('+') && text.size() > 1 && text[1] != '-' && text[1] != '+';
-    const char* begin = text.data() + (plus ? 1 : 0);
-    const char* end = text.data() + text.size();
-    const auto [ptr, ec] = std::from_chars(begin, end, x);
-    if (ec == std::errc::result_out_of_range) fail(f, "number out of range: " + text);
-    if (ec != std::errc() || ptr != end) {
-      fail(f, "expected a number, got '" + text + "'");
-    }
-    if (!std::isfinite(x)) fail(f, "must be a finite number, got " + text);
-    if (sign == Sign::kPositive && !(x > 0.0)) fail(f, "must be > 0, got " + text);
-    if (sign == Sign::kNonNegative && x < 0.0) fail(f, "must be >= 0, got " + text);
-    return x;
-  }
-
-  /// true or false.
-  bool read_bool(const Field& f) const {
-    if (f.node.IsScalar() && !is_string(f.node)) {
-      const std::string lower = to_lower(f.node.Scalar());
-      if (lower == "true") return true;
-      if (lower == "false") return false;
-    }
-    fail(f, "expected true or false, got " + describe(f.node));
-  }
-
-  /// A non-empty name.
-  std::string read_name(const Field& f) const {
-    if (!f.node.IsScalar() || f.node.Scalar().empty()) {
-      fail(f, "expected a name, got " + describe(f.node));
-    }
-    return f.node.Scalar();
-  }
-
-  /// A list of exactly n numbers.
-  Eigen::VectorXd read_vector(const Field& f, int n, Sign sign = Sign::kAny) const {
-    if (!f.node.IsSequence() || static_cast<int>(f.node.size()) != n) {
-      fail(f, "expected a list of " + std::to_string(n) + " numbers, got " + describe(f.node));
-    }
-    Eigen::VectorXd v(n);
-    const std::vector<Field> items = elements(f);
-    for (int i = 0; i < n; ++i) v[i] = read_number(items[i], sign);
-    return v;
-  }
-
-  /// [x, y, z].
-  Vec3 read_vec3(const Field& f, Sign sign = Sign::kAny) const { return read_vector(f, 3, sign); }
-
-  /// A unit vector within 1e-6 (rejected otherwise, never normalised silently); the result is
-  /// normalised to machine precision.
-  Vec3 read_unit(const Field& f) const {
-    const Vec3 n = read_vec3(f);
-    if (std::abs(n.norm() - 1.0) > kUnitTolerance) {
-      fail(f, "must be a unit vector, has norm " + format_number(n.norm()));
-    }
-    return n.normalized();
-  }
-
-  /// An inertia-like matrix: diagonal [xx, yy, zz] or a full symmetric 3×3 nested list; positive
-  /// definite (`definite`) or positive semidefinite.
-  Mat3 read_inertia(const Field& f, bool definite) const {
-    if (!f.node.IsSequence() || f.node.size() != 3) {
-      fail(f, "expected a diagonal [xx, yy, zz] or a 3x3 matrix, got " + describe(f.node));
-    }
-    Mat3 A = Mat3::Zero();
-    const std::vector<Field> rows = elements(f);
-    if (rows[0].node.IsSequence()) {
-      for (int i = 0; i < 3; ++i) A.row(i) = read_vec3(rows[i]).transpose();
-    } else {
-      A.diagonal() = read_vec3(f);
-    }
-    if (auto what = detail::symmetric_problem(A, definite)) fail(f, "matrix " + *what);
-    return A;
-  }
-
-  /// Angles under `key` (radians) or `key_deg` (degrees), n of them, if either is given.
-  std::optional<Eigen::VectorXd> read_angles(const Field& f, const std::string& key, int n) const {
-    const std::optional<Field> rad = find(f, key);
-    const std::optional<Field> deg = find(f, key + "_deg");
-    if (rad && deg) fail(*deg, "give either " + key + " or " + key + "_deg, not both");
-    if (rad) return read_vector(*rad, n);
-    if (deg) return Eigen::VectorXd(read_vector(*deg, n) * kDegToRad);
-    return std::nullopt;
-  }
-
- private:
-  static std::string to_lower(std::string s) {
-    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-  }
-
-  const std::string& source_;
-};
+using detail::Field;
+using detail::line_of;
+using detail::Reader;
+using detail::Sign;
 
 /// Names used so far in one namespace (bodies, joints, thrusters or arms).
 class NameSet {

@@ -15,7 +15,10 @@
 #include "uvms/hydrodynamics/external_forces.hpp"
 #include "uvms/kinematics/kinematics.hpp"
 #include "uvms/momentum/momentum.hpp"
+#include "uvms/scenario/run_log.hpp"
 #include "uvms/simulation/integrator.hpp"
+#include "uvms/simulation/plant.hpp"
+#include "uvms/simulation/thrusters.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -77,6 +80,58 @@ TEST_P(NoAllocation, PlantStepFunctionsAllocateNothing) {
   const long before_data = g_allocations.load();
   { Data another(model); }
   EXPECT_GT(g_allocations.load() - before_data, 0);
+}
+
+TEST_P(NoAllocation, PlantStepAllocatesNothing) {
+  const Model model = test::load_test_model(GetParam());
+  std::mt19937 rng(31);
+  State initial = test::random_state(model, rng, 0.1);
+  ActuatorSettings actuators;
+  actuators.thruster_time_constant = 0.05;  // exercise the lag
+  SensorSettings sensors;
+  sensors.tracker_latency = 0.04;  // and the tracker's latency queue
+  sensors.encoder_resolution = 1e-3;
+  Plant plant(model, actuators, sensors, initial, Vec3(0.01, 0.0, 0.0), 7);
+  const ThrustCurve curve;
+  const auto nthrusters = static_cast<Eigen::Index>(model.thrusters.size());
+  Eigen::VectorXd voltages = Eigen::VectorXd::Zero(nthrusters);
+  Eigen::VectorXd rates = Eigen::VectorXd::Constant(model.njoints(), 0.1);
+  Eigen::VectorXd torques = Eigen::VectorXd::Constant(model.njoints(), 0.2);
+
+  const long before = g_allocations.load();
+  for (int k = 0; k < 300; ++k) {
+    // what a controller tick does to the actuators, then the step
+    for (Eigen::Index i = 0; i < voltages.size(); ++i) {
+      const double demand = 0.05 * (k % 40) - 0.5 + static_cast<double>(i);
+      voltages[i] = thrust_to_voltage(curve, demand, ActuatorSettings::DeadBand::kNearest);
+    }
+    plant.thrusters().set_voltages(voltages);
+    if (k < 150) {
+      plant.servos().set_velocity_commands(rates);
+    } else {
+      plant.servos().set_torque_commands(torques);
+    }
+    plant.step(1e-3);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_GT(plant.sensors().measurement().tracker_time, 0.0);
+}
+
+TEST_P(NoAllocation, RunLogAppendAllocatesNothing) {
+  const Model model = test::load_test_model(GetParam());
+  // case 1's run: 40 s at T = 0.05 s, 801 ticks
+  RunLog log(model, JointCommandUnit::kRate, 40.0, 0.05);
+  const RunLog::Layout& l = log.layout();
+  const long before = g_allocations.load();
+  for (int k = 0; k < log.capacity(); ++k) {
+    double* row = log.append();
+    row[l.t] = k * 0.05;
+    for (int i = 0; i < 6; ++i) row[l.thrust + i] = i;
+    for (int a = 0; a < model.narms(); ++a) row[l.tip_err[a]] = 1e-3 * k;
+    row[l.cond_W] = 10.0;
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(log.rows(), 801);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllModels, NoAllocation, ::testing::ValuesIn(test::test_model_names()));

@@ -1,0 +1,33 @@
+#pragma once
+/// \file
+/// What a controller sees and what it commands (design §0): it reads only sensor outputs
+/// (a Measurement) and commands only actuators (thruster voltages, joint servo commands).
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "uvms/math/types.hpp"
+#include "uvms/simulation/sensors.hpp"
+
+namespace uvms {
+
+/// One controller tick's output.
+struct ControlCommand {
+  Eigen::VectorXd joint;            ///< joint servo commands: rates (rad/s) or torques (N m)
+  bool joint_torque = false;        ///< true: `joint` holds torques (servo torque mode)
+  Eigen::VectorXd voltages;         ///< thruster amplifier voltages, V
+  Eigen::VectorXd thrusts;          ///< the thrusts allocated, after clamping to each range, N
+  Vec6 base_wrench = Vec6::Zero();  ///< demanded u_0 = [f_0; τ_0] (Σ_I, τ_0 about r_0), N, N m
+  std::vector<char> thruster_saturated;  ///< per thruster: the allocation hit its range
+  double cond_W = 0.0;  ///< condition number of the (weighted) W solved this tick (RAC only)
+};
+
+/// A sampled-data controller.
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// Computes the command for sample k at time t from the measurement (no allocation).
+  virtual const ControlCommand& update(const Measurement& m, int k, double t) = 0;
+};
+
+}  // namespace uvms

@@ -1,0 +1,51 @@
+#pragma once
+/// \file
+/// The kinematic baseline the paper argues against (design §7): the end-tip targets are mapped
+/// to joint trajectories by inverse kinematics that assumes the vehicle holds its desired pose;
+/// the joint servos track them, φ̇_cmd = φ̇_d + k_φ (φ_d − φ); the vehicle keeps station on its
+/// own by a PD law through the same thrusters, u_0 = [K_p,r e_r − K_d,r ṙ_0; K_p,ψ θ − K_d,ψ ω_0]
+/// with θ the rotation vector of R_d R_0ᵀ (Σ_I). It ignores the arms' effect on the vehicle and
+/// the vehicle's motion on the tips — which is the point of the comparison.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "uvms/control/controller.hpp"
+#include "uvms/control/settings.hpp"
+#include "uvms/control/thruster_allocation.hpp"
+#include "uvms/control/trajectory.hpp"
+#include "uvms/model/data.hpp"
+#include "uvms/model/model.hpp"
+#include "uvms/model/state.hpp"
+#include "uvms/simulation/settings.hpp"
+
+namespace uvms {
+
+class KinematicController : public Controller {
+ public:
+  KinematicController(const Model& plant_model, const ControllerSettings& settings,
+                      const TipTrajectory& trajectory, const Vec3& base_position,
+                      const Vec3& base_rpy, ActuatorSettings::DeadBand dead_band);
+
+  const ControlCommand& update(const Measurement& m, int k, double t) override;
+
+  /// The joint angles that put every tip at its desired position at time t with the vehicle at
+  /// its desired pose (damped Newton from `phi`, which holds the start and the result).
+  void inverse_kinematics(double t, Eigen::VectorXd& phi);
+
+ private:
+  Model model_;
+  Data data_;
+  State state_;  // the vehicle at its desired pose
+  ControllerSettings settings_;
+  const TipTrajectory& trajectory_;
+  Vec3 base_position_d_;
+  Mat3 R_d_;
+  ThrusterAllocation allocation_;
+  Eigen::VectorXd phi_d_, phi_d_next_;
+  std::vector<Eigen::MatrixXd> B_arm_;
+  bool first_ = true;
+  ControlCommand cmd_;
+};
+
+}  // namespace uvms

@@ -1,0 +1,38 @@
+#pragma once
+/// \file
+/// From a vehicle wrench to thruster voltages (design §4): the body-frame wrench is split over the
+/// thrusters by the (pseudo)inverse of the thruster matrix, each thrust is clamped to its
+/// asymmetric range, then turned into a voltage by the inverse thrust curve.
+
+#include <Eigen/Core>
+
+#include "uvms/control/controller.hpp"
+#include "uvms/control/settings.hpp"
+#include "uvms/model/model.hpp"
+#include "uvms/simulation/settings.hpp"
+
+namespace uvms {
+
+class ThrusterAllocation {
+ public:
+  /// Precomputes the pseudo-inverse of the thruster matrix (minimum-norm thrusts; exact inverse
+  /// for six independent thrusters as on the paper's robot).
+  ThrusterAllocation(const Model& model, ActuatorSettings::DeadBand dead_band);
+
+  /// Writes cmd.thrusts, cmd.voltages and cmd.thruster_saturated for the wrench u_0 = [f_0; τ_0]
+  /// in Σ_I (τ_0 about the vehicle CoM) at vehicle attitude R_I0. No allocation.
+  void allocate(const Vec6& u0, const Mat3& R_I0, ControlCommand& cmd) const;
+
+  /// The wrench [f_0; τ_0] in Σ_I that thrusts F produce at attitude R_I0.
+  Vec6 wrench(const Eigen::VectorXd& thrusts, const Mat3& R_I0) const;
+
+  int nthrusters() const { return static_cast<int>(thrusters_.size()); }
+
+ private:
+  std::vector<Thruster> thrusters_;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> B_;       // unit-thrust wrenches in Σ_0
+  Eigen::Matrix<double, Eigen::Dynamic, 6> B_pinv_;  // its pseudo-inverse
+  ActuatorSettings::DeadBand dead_band_;
+};
+
+}  // namespace uvms

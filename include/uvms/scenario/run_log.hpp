@@ -1,0 +1,154 @@
+#pragma once
+/// \file
+/// The outputs of `uvms run` (design §8): RunLog collects one row per controller tick into a
+/// table of named columns with SI units in the names, writes it as log.csv, and reduces it to a
+/// RunSummary (summary.json and the printed table of the metrics beside the paper's bands,
+/// design §7). docs/scenario_format.md lists the columns and the summary's keys.
+///
+/// Columns, in this order (Arm = the arm's tag, see RunLog::arm_tag()):
+///   t_s;
+///   thrust_fx_N thrust_fy_N thrust_fz_N thrust_tx_Nm thrust_ty_Nm thrust_tz_Nm  (Σ_I);
+///   base_err_x_m … base_err_z_m base_err_roll_rad base_err_pitch_rad base_err_yaw_rad;
+///   base_x_m … base_z_m base_roll_rad base_pitch_rad base_yaw_rad;
+///   cmd_<joint>_rad_s (velocity mode) or cmd_<joint>_Nm (torque mode), per joint;
+///   per arm: tip<Arm>_des_{x,y,z}_m, tip<Arm>_{x,y,z}_m, tip<Arm>_err_{x,y,z}_m;
+///   cond_W;
+///   sat_<thruster> per thruster, sat_<joint> per joint (0 or 1).
+/// Errors are desired − actual (the paper's e_x = x_d − x), angles wrapped to (−π, π].
+
+#include <array>
+#include <iosfwd>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "uvms/model/model.hpp"
+#include "uvms/scenario/scenario.hpp"
+
+namespace uvms {
+
+/// The unit of the joint command columns.
+enum class JointCommandUnit {
+  kRate,    ///< cmd_<joint>_rad_s: servo velocity mode
+  kTorque,  ///< cmd_<joint>_Nm: servo torque mode
+};
+
+/// Max abs and RMS of one quantity's three axes (columns).
+struct ErrorMetrics {
+  std::string key;                       ///< base_position, base_attitude, tip<Arm>_position
+  std::string unit;                      ///< m or rad
+  std::array<std::string, 3> columns;    ///< the log columns it reduces
+  std::array<double, 3> max_abs{};       ///< over the whole run
+  std::array<double, 3> max_abs_late{};  ///< over t ≥ late_after (NaN without such rows)
+  std::array<double, 3> rms{};           ///< over the whole run
+};
+
+/// One row of the table: a quantity beside its band.
+struct BandCheck {
+  enum class Status { kPass, kFail, kNotStated, kNoData };
+  std::string quantity;              ///< what the row measures, as printed
+  std::string metric;                ///< the ErrorMetrics key it comes from
+  bool late = false;                 ///< over t ≥ late_after rather than the whole run
+  std::array<double, 3> per_axis{};  ///< max abs error per axis
+  double value = 0.0;                ///< the largest of per_axis (NaN if any is NaN)
+  double band = -1.0;                ///< the paper's band; < 0: not stated
+  /// kPass: value ≤ band; kFail: value > band (or NaN); kNotStated: band < 0 (reported only);
+  /// kNoData: the log has no rows in the window (a late window after the run's end).
+  Status status = Status::kNotStated;
+};
+
+/// Time one actuator spent saturated.
+struct SaturationTime {
+  std::string name;      ///< thruster or joint name
+  double seconds = 0.0;  ///< ticks with the flag set × the controller period
+};
+
+/// The reduction of a run's log (summary.json).
+struct RunSummary {
+  int rows = 0;                      ///< ticks logged
+  double t_end = 0.0;                ///< t_s of the last row, s
+  double period = 0.0;               ///< controller period, s
+  std::vector<ErrorMetrics> errors;  ///< base position, base attitude, then each end-tip
+  std::vector<BandCheck> checks;     ///< the table's rows
+  std::vector<SaturationTime> thruster_saturation;
+  std::vector<SaturationTime> joint_saturation;
+  Bands bands;
+  std::string settings_json;  ///< the settings used (JSON text, may be empty)
+
+  /// Every check with a stated band passed (kNoData counts as not passed).
+  bool passed() const;
+  /// summary.json: rows, t_end_s, period_s, errors, checks, saturation_s, bands, passed,
+  /// settings (docs/scenario_format.md).
+  std::string json() const;
+  /// Writes json() to `path`; throws std::runtime_error if it cannot.
+  void write_json(const std::string& path) const;
+  /// The metrics beside the paper's bands, one row per check with pass/fail, then the RMS errors
+  /// and the saturation times.
+  void print_table(std::ostream& out) const;
+};
+
+/// One row per controller tick, in preallocated storage.
+class RunLog {
+ public:
+  /// First column index of each block of consecutive columns, for filling rows without strings.
+  struct Layout {
+    int t = 0;                 ///< t_s
+    int thrust = 0;            ///< 6: thrust_fx_N … thrust_tz_Nm
+    int base_err = 0;          ///< 6: base_err_x_m … base_err_yaw_rad
+    int base = 0;              ///< 6: base_x_m … base_yaw_rad
+    int cmd = 0;               ///< njoints: cmd_<joint>_…
+    std::vector<int> tip_des;  ///< per arm, 3: tip<Arm>_des_x_m …
+    std::vector<int> tip;      ///< per arm, 3: tip<Arm>_x_m …
+    std::vector<int> tip_err;  ///< per arm, 3: tip<Arm>_err_x_m …
+    int cond_W = 0;            ///< cond_W
+    int sat_thruster = 0;      ///< nthrusters: sat_<thruster>
+    int sat_joint = 0;         ///< njoints: sat_<joint>
+  };
+
+  /// Columns for `model`; reserves room for floor(duration / period) + 1 rows so that append()
+  /// allocates nothing during the run. Throws std::invalid_argument for a non-positive period or
+  /// a negative duration.
+  RunLog(const Model& model, JointCommandUnit unit, double duration, double period);
+
+  /// Starts a new row with every entry NaN and returns it (columns() entries); the pointer is
+  /// valid until the next append. Allocates nothing while rows() < capacity().
+  double* append();
+
+  int rows() const { return rows_; }
+  int columns() const { return static_cast<int>(names_.size()); }
+  int capacity() const { return capacity_; }
+  double period() const { return period_; }
+  const Layout& layout() const { return layout_; }
+  const std::vector<std::string>& names() const { return names_; }
+  /// The index of the column `name`; throws std::out_of_range if there is none.
+  int column(std::string_view name) const;
+  /// Row r (columns() entries).
+  const double* row(int r) const { return data_.data() + static_cast<std::size_t>(r) * columns(); }
+  double operator()(int r, int c) const { return row(r)[c]; }
+
+  /// The tag of arm `arm` in column names: the arm names' initials upper-cased (tipR, tipL) when
+  /// those are unique, otherwise each name with its first letter upper-cased (tipRight).
+  const std::string& arm_tag(int arm) const { return arm_tags_[arm]; }
+
+  /// log.csv: a header row of the column names, then one line per row, numbers as %.17g.
+  void write_csv(std::ostream& out) const;
+  /// Throws std::runtime_error if `path` cannot be written.
+  void write_csv(const std::string& path) const;
+
+  /// Max abs and RMS errors, the checks against `bands`, saturation times; `settings_json` is
+  /// stored as the summary's `settings` (empty: null). Throws std::invalid_argument if
+  /// settings_json is not valid JSON.
+  RunSummary summarize(const Bands& bands, std::string_view settings_json = {}) const;
+
+ private:
+  std::vector<std::string> names_;
+  std::vector<std::string> arm_tags_;
+  std::vector<std::string> thruster_names_, joint_names_;
+  Layout layout_;
+  std::vector<double> data_;  ///< row-major
+  int rows_ = 0;
+  int capacity_ = 0;
+  double period_ = 0.0;
+};
+
+}  // namespace uvms

@@ -1,0 +1,84 @@
+#pragma once
+/// \file
+/// A scenario ties an experiment together (design §0, §4-7): the plant's robot model, the
+/// controller and its settings (with its own model, which may differ), the initial state, the
+/// end-tip targets and their time law, the duration and integration step, actuator and sensor
+/// settings, the water current, model mismatch and the random seed. Scenario files are YAML
+/// (docs/scenario_format.md); the built-in `case1` and `case2` (scenarios/*.yaml) are the paper's
+/// two experiments.
+
+#include <cstdint>
+#include <numbers>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "uvms/control/settings.hpp"
+#include "uvms/model/model.hpp"
+#include "uvms/simulation/settings.hpp"
+
+namespace uvms {
+
+/// The paper's bands for the printed table (design §7); a negative value means "not stated".
+struct Bands {
+  double base_position = -1.0;      ///< max abs error per axis, m
+  double base_attitude = -1.0;      ///< max abs error per axis, rad
+  double tip_position = -1.0;       ///< max abs error per axis over the whole run, m
+  double tip_position_late = -1.0;  ///< max abs error per axis for t ≥ late_after, m
+  double late_after = 20.0;         ///< s
+};
+
+/// A whole experiment (docs/scenario_format.md lists every key, its default and its checks).
+struct Scenario {
+  std::string name;         ///< the file's `name`, or the file name without extension
+  std::string description;  ///< free text, may be empty
+  std::string source;       ///< file path or <builtin:NAME>
+  std::string model_ref;    ///< the model file or built-in model name the scenario names
+  /// The plant's model (the controller copies and may alter it); its environment's current is
+  /// set to `current` below.
+  Model model;
+
+  // initial state: vehicle pose at rest, joint angles
+  Vec3 base_position = Vec3::Zero();  ///< Σ_I, m
+  Vec3 base_rpy = Vec3::Zero();       ///< rad
+  Eigen::VectorXd joint_angles;       ///< rad, njoints
+
+  TrajectorySettings trajectory;
+  double duration = 40.0;  ///< s
+  double step = 1e-3;      ///< h, integration step, s
+  ControllerSettings controller;
+  ActuatorSettings actuators;
+  SensorSettings sensors;
+  /// Water current in Σ_I, m/s: the scenario's `current`, or the model's when the scenario omits
+  /// it; copied into model.environment.current.
+  Vec3 current = Vec3::Zero();
+  std::uint64_t seed = 1;
+  Bands bands;
+};
+
+/// Parses a scenario from YAML text (`source` names it in messages), applying `overrides`
+/// (`KEY=VALUE` with a dotted key such as `controller.rac.wdot_term=true`, VALUE in YAML syntax)
+/// before validation. Throws InputError naming source, key and line for bad input: unknown or
+/// missing keys, wrong sizes, NaN, non-positive periods or steps, a period that is not a whole
+/// number of steps, unreachable targets (a target beyond an arm's reach), an override naming an
+/// unknown key.
+Scenario parse_scenario(std::string_view yaml_text, const std::string& source,
+                        const std::vector<std::string>& overrides = {});
+
+/// Loads a scenario file, or a built-in scenario by name (`case1`, `case2`). A relative model
+/// path in the file is taken relative to the file's directory. Throws InputError as
+/// parse_scenario() does, or naming the file if it cannot be read.
+Scenario load_scenario(const std::string& path_or_name,
+                       const std::vector<std::string>& overrides = {});
+
+/// Names of the built-in scenarios.
+std::vector<std::string> builtin_scenario_names();
+
+/// The embedded YAML text of a built-in scenario; throws InputError for an unknown name.
+std::string_view builtin_scenario_text(const std::string& name);
+
+/// Every setting of the scenario as JSON text (the file's keys, resolved: defaults filled in,
+/// angles in radians, gains as lists), for summary.json's `settings`.
+std::string scenario_to_json(const Scenario& scenario);
+
+}  // namespace uvms

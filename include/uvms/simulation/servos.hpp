@@ -1,0 +1,81 @@
+#pragma once
+/// \file
+/// The joint servos (design §2, §5; Kondo B3M class): a velocity mode, in which a PI loop on the
+/// joint rate produces the joint torque, and a torque mode that passes commanded torques. Both
+/// clamp the torque to the joint's torque_limit; the velocity mode also clamps the command to
+/// its speed_limit.
+///
+/// Velocity mode, for joint j with effective inertia J_j (the gains assume a pure inertia):
+///   e = φ̇_cmd − φ̇,  τ = K_p e + K_i ∫ e dt,
+///   K_p = 2π f_bw J_j,  K_i = 2π f_i K_p  (f_bw = servo_bandwidth_hz, f_i = servo_integral_hz),
+/// so that the proportional loop alone has bandwidth f_bw (J φ̈ = K_p (φ̇_cmd − φ̇)) and the
+/// integral acts below f_i. The integral is forward Euler over the step the torque is held for.
+/// Anti-windup by conditional integration: while the torque is clamped, the integral stops
+/// whenever integrating would drive the torque further into the limit.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "uvms/model/model.hpp"
+#include "uvms/simulation/settings.hpp"
+
+namespace uvms {
+
+class JointServos {
+ public:
+  enum class Mode { kVelocity, kTorque };
+
+  /// Gains from the effective inertia of each joint (kg m², njoints; e.g. the mass-matrix
+  /// diagonal M(6+j, 6+j) at the initial configuration) and the limits from model.joints.
+  /// Starts in velocity mode with zero commands and a zero integral. Throws
+  /// std::invalid_argument for a wrong size, a non-positive or non-finite inertia, or negative
+  /// or non-finite servo frequencies.
+  JointServos(const Model& model, const ActuatorSettings& settings,
+              const Eigen::VectorXd& joint_inertia);
+
+  /// Switches to velocity mode (keeping the integral if already there, zeroing it when coming
+  /// from torque mode) and holds the rate commands, rad/s, each clamped to ±speed_limit.
+  /// Throws std::invalid_argument for a wrong size; allocates nothing.
+  void set_velocity_commands(const Eigen::Ref<const Eigen::VectorXd>& phi_dot_cmd);
+
+  /// Switches to torque mode and holds the torque commands, N m (clamped when applied).
+  /// Throws std::invalid_argument for a wrong size; allocates nothing.
+  void set_torque_commands(const Eigen::Ref<const Eigen::VectorXd>& tau_cmd);
+
+  /// Sets the integral so that, at zero rate error, the velocity loop gives `tau` (N m, clamped
+  /// to the limits): a servo that already holds the arm when the simulation starts. Joints
+  /// without integral action (f_i = 0) are unaffected. Throws std::invalid_argument for a wrong
+  /// size.
+  void preload(const Eigen::Ref<const Eigen::VectorXd>& tau);
+
+  /// The torque to apply over the next step of length h (N m, njoints) for the present joint
+  /// rates φ̇ (rad/s), and advances the velocity loop's integral by that step. Sets saturated().
+  /// Allocates nothing; the size of phi_dot is asserted.
+  const Eigen::VectorXd& torques(const Eigen::Ref<const Eigen::VectorXd>& phi_dot, double h);
+
+  /// Per joint: whether the last torques() call clamped the torque to ±torque_limit.
+  const std::vector<bool>& saturated() const { return saturated_; }
+  /// Whether any joint was clamped in the last torques() call.
+  bool any_saturated() const;
+
+  Mode mode() const { return mode_; }
+  /// The held commands: rates after the speed clamp (velocity mode) or torques (torque mode).
+  const Eigen::VectorXd& commands() const { return commands_; }
+  /// The last torques() result, N m.
+  const Eigen::VectorXd& last_torques() const { return tau_; }
+  const Eigen::VectorXd& kp() const { return kp_; }  ///< N m s/rad
+  const Eigen::VectorXd& ki() const { return ki_; }  ///< N m/rad
+  int size() const { return static_cast<int>(tau_.size()); }
+
+ private:
+  Mode mode_ = Mode::kVelocity;
+  Eigen::VectorXd torque_limit_;  // N m
+  Eigen::VectorXd speed_limit_;   // rad/s
+  Eigen::VectorXd kp_, ki_;
+  Eigen::VectorXd commands_;  // rad/s or N m
+  Eigen::VectorXd integral_;  // ∫ e dt, rad
+  Eigen::VectorXd tau_;       // N m
+  std::vector<bool> saturated_;
+};
+
+}  // namespace uvms

@@ -1,0 +1,40 @@
+// Thruster allocation: wrench → thrusts → voltages (design §4).
+#include "uvms/control/thruster_allocation.hpp"
+
+#include <Eigen/QR>
+#include <algorithm>
+
+#include "uvms/simulation/thrusters.hpp"
+
+namespace uvms {
+
+ThrusterAllocation::ThrusterAllocation(const Model& model, ActuatorSettings::DeadBand dead_band)
+    : thrusters_(model.thrusters), B_(thruster_matrix(model)), dead_band_(dead_band) {
+  B_pinv_ = B_.completeOrthogonalDecomposition().pseudoInverse();
+}
+
+void ThrusterAllocation::allocate(const Vec6& u0, const Mat3& R_I0, ControlCommand& cmd) const {
+  // the wrench in Σ_0, split over the thrusters
+  Vec6 w_body;
+  w_body.head<3>().noalias() = R_I0.transpose() * u0.head<3>();
+  w_body.tail<3>().noalias() = R_I0.transpose() * u0.tail<3>();
+  cmd.thrusts.noalias() = B_pinv_ * w_body;
+  // each thrust to its asymmetric range, then through the inverse curve
+  for (int i = 0; i < nthrusters(); ++i) {
+    const ThrustCurve& curve = thrusters_[i].curve;
+    const double lo = curve.min_thrust(), hi = curve.max_thrust();
+    const double F = cmd.thrusts[i];
+    cmd.thruster_saturated[i] = (F > hi || F < lo) ? 1 : 0;
+    cmd.thrusts[i] = std::clamp(F, lo, hi);
+    cmd.voltages[i] = thrust_to_voltage(curve, cmd.thrusts[i], dead_band_);
+  }
+}
+
+Vec6 ThrusterAllocation::wrench(const Eigen::VectorXd& thrusts, const Mat3& R_I0) const {
+  const Vec6 w_body = B_ * thrusts;
+  Vec6 w;
+  w << R_I0 * w_body.head<3>(), R_I0 * w_body.tail<3>();
+  return w;
+}
+
+}  // namespace uvms

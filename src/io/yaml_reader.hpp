@@ -1,0 +1,136 @@
+#pragma once
+/// \file
+/// Strict reading of YAML input files for the loaders (private to the library): every value is
+/// checked for its type, size and sign, every map for unknown and duplicate keys, and every error
+/// is one InputError naming the source, the dotted key path and the 1-based line.
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <initializer_list>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "uvms/math/types.hpp"
+
+namespace uvms::detail {
+
+/// A node of the file with its dotted key path and 1-based line, for error messages.
+struct Field {
+  YAML::Node node;
+  std::string path;
+  int line = 0;
+};
+
+/// What a number must satisfy besides being finite.
+enum class Sign { kAny, kPositive, kNonNegative };
+
+/// `path.key`, or `key` at the top level.
+std::string join(const std::string& path, const std::string& key);
+
+/// 1-based line of a node, or `fallback` for an empty value (yaml-cpp marks it on the next line)
+/// or a node made in code.
+int line_of(const YAML::Node& node, int fallback);
+
+/// A quoted scalar or one tagged !!str: text even if it looks like a number.
+bool is_string(const YAML::Node& node);
+
+/// What the node is, for "expected X, got Y".
+std::string describe(const YAML::Node& node);
+
+/// ASCII lower case.
+std::string to_lower(std::string s);
+
+/// "a, b, c".
+std::string join_list(const std::vector<std::string>& items);
+
+/// Reads the nodes of one file; every error names the source, the key path and the line.
+class Reader {
+ public:
+  explicit Reader(const std::string& source) : source_(source) {}
+
+  /// Values that came from command-line overrides: dotted key path → the `KEY=VALUE` text. An
+  /// error at such a path, or below it, names the source `--set` and the override instead of the
+  /// file and line. The map must outlive the reader.
+  void set_overrides(const std::map<std::string, std::string>* overrides) {
+    overrides_ = overrides;
+  }
+
+  [[noreturn]] void fail(int line, const std::string& key, const std::string& what) const;
+  [[noreturn]] void fail(const Field& f, const std::string& what) const {
+    fail(f.line, f.path, what);
+  }
+
+  /// Checks that `f` is a map whose keys are all in `allowed`, each given once.
+  void require_keys(const Field& f, std::initializer_list<const char*> allowed) const;
+  void require_keys(const Field& f, const std::vector<std::string>& allowed) const;
+
+  /// The value of `key` in map `f`, if given.
+  std::optional<Field> find(const Field& f, const std::string& key) const;
+
+  /// Throws "missing required key" for `key` of map `f`, with an optional hint.
+  [[noreturn]] void missing(const Field& f, const std::string& key,
+                            const std::string& hint = "") const {
+    fail(f.line, join(f.path, key), "missing required key" + hint);
+  }
+
+  /// The value of the required `key` in map `f`.
+  Field child(const Field& f, const std::string& key) const {
+    if (auto c = find(f, key)) return *c;
+    missing(f, key);
+  }
+
+  /// The elements of list `f`, each with its path `f[i]`.
+  std::vector<Field> elements(const Field& f) const;
+
+  /// A finite number (plain, unquoted YAML scalar), with the given sign.
+  double read_number(const Field& f, Sign sign = Sign::kAny) const;
+
+  /// A non-negative integer that fits 64 bits (plain decimal digits).
+  std::uint64_t read_uint64(const Field& f) const;
+
+  /// true or false.
+  bool read_bool(const Field& f) const;
+
+  /// A non-empty name.
+  std::string read_name(const Field& f) const;
+
+  /// Any scalar text (may be empty).
+  std::string read_text(const Field& f) const;
+
+  /// One of `choices` (exact spelling); returns its index.
+  int read_choice(const Field& f, std::initializer_list<const char*> choices) const;
+
+  /// A list of exactly n numbers.
+  Eigen::VectorXd read_vector(const Field& f, int n, Sign sign = Sign::kAny) const;
+
+  /// [x, y, z].
+  Vec3 read_vec3(const Field& f, Sign sign = Sign::kAny) const { return read_vector(f, 3, sign); }
+
+  /// A unit vector within 1e-6 (rejected otherwise, never normalised silently); the result is
+  /// normalised to machine precision.
+  Vec3 read_unit(const Field& f) const;
+
+  /// An inertia-like matrix: diagonal [xx, yy, zz] or a full symmetric 3×3 nested list; positive
+  /// definite (`definite`) or positive semidefinite.
+  Mat3 read_inertia(const Field& f, bool definite) const;
+
+  /// Angles under `key` (radians) or `key_deg` (degrees), n of them, if either is given.
+  std::optional<Eigen::VectorXd> read_angles(const Field& f, const std::string& key, int n) const;
+
+  /// One angle under `key` (radians) or `key_deg` (degrees), if either is given, with `sign`.
+  std::optional<double> read_angle(const Field& f, const std::string& key,
+                                   Sign sign = Sign::kAny) const;
+
+ private:
+  void require_keys(const Field& f, const std::vector<std::string_view>& allowed) const;
+
+  const std::string& source_;
+  const std::map<std::string, std::string>* overrides_ = nullptr;
+};
+
+}  // namespace uvms::detail

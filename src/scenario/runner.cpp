@@ -1,0 +1,128 @@
+// The sampled-data loop (design §6).
+#include "uvms/scenario/runner.hpp"
+
+#include <cmath>
+#include <memory>
+
+#include "uvms/control/kinematic_controller.hpp"
+#include "uvms/control/rac_controller.hpp"
+#include "uvms/control/trajectory.hpp"
+#include "uvms/kinematics/kinematics.hpp"
+#include "uvms/math/rotation.hpp"
+#include "uvms/simulation/plant.hpp"
+
+namespace uvms {
+namespace {
+
+State initial_state(const Scenario& sc) {
+  State s(sc.model);
+  s.r0 = sc.base_position;
+  s.q0 = Eigen::Quaterniond(rpy_to_matrix(sc.base_rpy));
+  s.phi = sc.joint_angles;
+  return s;
+}
+
+std::vector<Vec3> tip_positions(const Model& model, const State& state) {
+  Data data(model);
+  forward_kinematics(model, data, state);
+  return data.tip_position;
+}
+
+std::unique_ptr<Controller> make_controller(const Scenario& sc, const TipTrajectory& trajectory) {
+  const ControllerSettings& c = sc.controller;
+  if (c.type == ControllerSettings::Type::kKinematic) {
+    return std::make_unique<KinematicController>(sc.model, c, trajectory, sc.base_position,
+                                                 sc.base_rpy, sc.actuators.dead_band);
+  }
+  return std::make_unique<RacController>(sc.model, c, trajectory, sc.base_position, sc.base_rpy,
+                                         sc.actuators.dead_band);
+}
+
+// one log row: time, thrust acting, true vehicle pose and error, joint commands, tips desired,
+// true and error, cond(W), saturation flags
+void record(RunLog& log, double t, const Plant& plant, const Data& truth,
+            const TipTrajectory& trajectory, const Scenario& sc, const ControlCommand& cmd) {
+  const RunLog::Layout& c = log.layout();
+  double* row = log.append();
+  row[c.t] = t;
+  const Mat3& R0 = truth.bodies[0].R;
+  const Vec6 thrust = plant.thrusters().base_wrench(R0);
+  const Vec3 rpy = matrix_to_rpy(R0);
+  for (int i = 0; i < 6; ++i) row[c.thrust + i] = thrust[i];
+  for (int i = 0; i < 3; ++i) {
+    row[c.base + i] = plant.state().r0[i];
+    row[c.base + 3 + i] = rpy[i];
+    row[c.base_err + i] = sc.base_position[i] - plant.state().r0[i];
+    row[c.base_err + 3 + i] = wrap_angle(sc.base_rpy[i] - rpy[i]);
+  }
+  for (int j = 0; j < sc.model.njoints(); ++j) row[c.cmd + j] = cmd.joint[j];
+  for (int a = 0; a < sc.model.narms(); ++a) {
+    const Vec3 des = trajectory.position(a, t);
+    for (int i = 0; i < 3; ++i) {
+      row[c.tip_des[a] + i] = des[i];
+      row[c.tip[a] + i] = truth.tip_position[a][i];
+      row[c.tip_err[a] + i] = des[i] - truth.tip_position[a][i];
+    }
+  }
+  row[c.cond_W] = cmd.cond_W;
+  for (int i = 0; i < static_cast<int>(cmd.thruster_saturated.size()); ++i) {
+    row[c.sat_thruster + i] = cmd.thruster_saturated[i];
+  }
+  const std::vector<bool>& sat = plant.servos().saturated();
+  for (int j = 0; j < sc.model.njoints(); ++j) row[c.sat_joint + j] = sat[j] ? 1.0 : 0.0;
+}
+
+void apply(Plant& plant, const ControlCommand& cmd) {
+  plant.thrusters().set_voltages(cmd.voltages);
+  if (cmd.joint_torque) {
+    plant.servos().set_torque_commands(cmd.joint);
+  } else {
+    plant.servos().set_velocity_commands(cmd.joint);
+  }
+}
+
+}  // namespace
+
+RunLog run_scenario(const Scenario& sc, const ProgressFn& progress) {
+  const double h = sc.step, T = sc.controller.period;
+  const long steps_per_tick = std::lround(T / h);
+  const long delay_steps = std::lround(sc.controller.delay / h);
+  const long nsteps = std::lround(sc.duration / h);
+
+  const State x0 = initial_state(sc);
+  Plant plant(sc.model, sc.actuators, sc.sensors, x0, sc.current, sc.seed);
+  const TipTrajectory trajectory(tip_positions(sc.model, x0), sc.trajectory);
+  std::unique_ptr<Controller> controller = make_controller(sc, trajectory);
+  const bool torque_mode = sc.controller.type == ControllerSettings::Type::kRac &&
+                           sc.controller.rac.joint_mode == RacSettings::JointMode::kTorque;
+  RunLog log(sc.model, torque_mode ? JointCommandUnit::kTorque : JointCommandUnit::kRate,
+             sc.duration, T);
+  Data truth(plant.model());  // the true tips, for the log
+
+  ControlCommand pending;  // computed, waiting for the computation delay to pass
+  long apply_at = -1;
+  for (long n = 0; n <= nsteps; ++n) {
+    const double t = static_cast<double>(n) * h;
+    // a delayed command falls due
+    if (n == apply_at) apply(plant, pending);
+    // controller tick: read the sensors, compute the command, record the true state
+    if (n % steps_per_tick == 0) {
+      const int k = static_cast<int>(n / steps_per_tick);
+      const ControlCommand& cmd = controller->update(plant.sensors().measurement(), k, t);
+      if (delay_steps == 0) {
+        apply(plant, cmd);
+      } else {
+        pending = cmd;
+        apply_at = n + delay_steps;
+      }
+      forward_kinematics(plant.model(), truth, plant.state());
+      record(log, t, plant, truth, trajectory, sc, cmd);
+      if (progress && k % 20 == 0) progress(t);
+    }
+    // physics up to the next step (the plant samples its sensors at the end of each step)
+    if (n < nsteps) plant.step(h);
+  }
+  return log;
+}
+
+}  // namespace uvms

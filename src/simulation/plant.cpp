@@ -1,0 +1,64 @@
+// The plant: multibody dynamics with thrusters, joint servos and sensors (design §5-6).
+#include "uvms/simulation/plant.hpp"
+
+#include <stdexcept>
+
+#include "uvms/dynamics/forward_dynamics.hpp"
+
+namespace uvms {
+namespace {
+
+Model with_current(const Model& model, const Vec3& current) {
+  Model m = model;
+  m.environment.current = current;
+  validate(m);
+  return m;
+}
+
+State checked(const Model& model, const State& state) {
+  if (state.phi.size() != model.njoints() || state.zeta.size() != model.nv()) {
+    throw std::invalid_argument("Plant: the initial state does not fit the model");
+  }
+  State s = state;
+  s.q0.normalize();
+  return s;
+}
+
+// the initial state at rest: M and the static bias (gravity and buoyancy) of its configuration
+const Data& static_dynamics(const Model& model, Data& data, const State& initial) {
+  State rest = initial;
+  rest.zeta.setZero();
+  forward_dynamics(model, data, rest, Eigen::VectorXd::Zero(model.nv()));
+  return data;
+}
+
+}  // namespace
+
+Plant::Plant(const Model& model, const ActuatorSettings& actuators, const SensorSettings& sensors,
+             const State& initial, const Vec3& current, std::uint64_t seed)
+    : model_(with_current(model, current)),
+      data_(model_),
+      state_(checked(model_, initial)),
+      work_(model_),
+      thrusters_(model_, actuators),
+      servos_(model_, actuators,
+              static_dynamics(model_, data_, state_).M.diagonal().tail(model_.njoints())),
+      sensors_(model_, sensors, seed),
+      u_(Eigen::VectorXd::Zero(model_.nv())) {
+  // servos that already hold the arm: the static joint torques at the initial configuration
+  servos_.preload(data_.bias.tail(model_.njoints()));
+  sensors_.sample(time_, state_);
+}
+
+void Plant::step(double h) {
+  // actuator outputs at the start of the step, held over it
+  const int nj = model_.njoints();
+  u_.head<6>() = thrusters_.base_wrench(state_.q0.toRotationMatrix());
+  u_.tail(nj) = servos_.torques(state_.phi_dot(), h);
+  rk4_step(model_, data_, work_, state_, u_, h);
+  thrusters_.step(h);
+  time_ += h;
+  sensors_.sample(time_, state_);
+}
+
+}  // namespace uvms

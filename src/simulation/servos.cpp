@@ -1,0 +1,100 @@
+// Joint servos: PI velocity loop or torque pass-through, with torque and speed limits (design §5).
+#include "uvms/simulation/servos.hpp"
+
+#include <cassert>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace uvms {
+namespace {
+
+void check_size(const char* what, Eigen::Index got, int want) {
+  if (got != want) {
+    throw std::invalid_argument(std::string("JointServos: ") + what + " needs one entry per joint");
+  }
+}
+
+double clamp(double x, double limit) { return std::max(-limit, std::min(x, limit)); }
+
+}  // namespace
+
+JointServos::JointServos(const Model& model, const ActuatorSettings& settings,
+                         const Eigen::VectorXd& joint_inertia) {
+  const int n = model.njoints();
+  check_size("joint_inertia", joint_inertia.size(), n);
+  const double f_bw = settings.servo_bandwidth_hz;
+  const double f_i = settings.servo_integral_hz;
+  if (!std::isfinite(f_bw) || f_bw < 0.0 || !std::isfinite(f_i) || f_i < 0.0) {
+    throw std::invalid_argument("JointServos: servo frequencies must be finite and >= 0");
+  }
+  for (int j = 0; j < n; ++j) {
+    if (!std::isfinite(joint_inertia[j]) || !(joint_inertia[j] > 0.0)) {
+      throw std::invalid_argument("JointServos: joint inertias must be finite and > 0");
+    }
+  }
+  torque_limit_.resize(n);
+  speed_limit_.resize(n);
+  for (int j = 0; j < n; ++j) {
+    torque_limit_[j] = model.joints[j].torque_limit;
+    speed_limit_[j] = model.joints[j].speed_limit;
+  }
+  kp_ = 2.0 * std::numbers::pi * f_bw * joint_inertia;
+  ki_ = 2.0 * std::numbers::pi * f_i * kp_;
+  commands_ = Eigen::VectorXd::Zero(n);
+  integral_ = Eigen::VectorXd::Zero(n);
+  tau_ = Eigen::VectorXd::Zero(n);
+  saturated_.assign(n, false);
+}
+
+void JointServos::set_velocity_commands(const Eigen::Ref<const Eigen::VectorXd>& phi_dot_cmd) {
+  check_size("set_velocity_commands", phi_dot_cmd.size(), size());
+  if (mode_ != Mode::kVelocity) integral_.setZero();
+  mode_ = Mode::kVelocity;
+  for (int j = 0; j < size(); ++j) commands_[j] = clamp(phi_dot_cmd[j], speed_limit_[j]);
+}
+
+void JointServos::set_torque_commands(const Eigen::Ref<const Eigen::VectorXd>& tau_cmd) {
+  check_size("set_torque_commands", tau_cmd.size(), size());
+  mode_ = Mode::kTorque;
+  commands_ = tau_cmd;
+}
+
+void JointServos::preload(const Eigen::Ref<const Eigen::VectorXd>& tau) {
+  check_size("preload", tau.size(), size());
+  for (int j = 0; j < size(); ++j) {
+    if (ki_[j] > 0.0) integral_[j] = clamp(tau[j], torque_limit_[j]) / ki_[j];
+  }
+}
+
+const Eigen::VectorXd& JointServos::torques(const Eigen::Ref<const Eigen::VectorXd>& phi_dot,
+                                            double h) {
+  assert(phi_dot.size() == size());
+  for (int j = 0; j < size(); ++j) {
+    const double limit = torque_limit_[j];
+    if (mode_ == Mode::kTorque) {
+      tau_[j] = clamp(commands_[j], limit);
+      saturated_[j] = std::abs(commands_[j]) > limit;
+      continue;
+    }
+    // PI on the rate error; the integral advances unless that deepens a saturation
+    const double e = commands_[j] - phi_dot[j];
+    const double tau = kp_[j] * e + ki_[j] * integral_[j];
+    const bool high = tau > limit;
+    const bool low = tau < -limit;
+    tau_[j] = clamp(tau, limit);
+    saturated_[j] = high || low;
+    if (!(high && e > 0.0) && !(low && e < 0.0)) integral_[j] += e * h;
+  }
+  return tau_;
+}
+
+bool JointServos::any_saturated() const {
+  for (bool s : saturated_) {
+    if (s) return true;
+  }
+  return false;
+}
+
+}  // namespace uvms

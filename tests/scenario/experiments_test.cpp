@@ -1,0 +1,98 @@
+// The paper's two experiments in closed loop (design §7): RAC meets the paper's bands, beats
+// the kinematic baseline, is robust to model error, and the runs are reproducible.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "uvms/scenario/runner.hpp"
+#include "uvms/scenario/scenario.hpp"
+
+namespace uvms {
+namespace {
+
+// the largest end-tip error of any arm and axis over the whole run
+double worst_tip_error(const RunSummary& s) {
+  double worst = 0.0;
+  for (const ErrorMetrics& e : s.errors) {
+    if (e.key.rfind("tip", 0) != 0) continue;
+    for (double v : e.max_abs) worst = std::max(worst, v);
+  }
+  return worst;
+}
+
+bool tip_bands_met(const RunSummary& s) {
+  for (const BandCheck& c : s.checks) {
+    if (c.metric.rfind("tip", 0) == 0 && c.status != BandCheck::Status::kPass) return false;
+  }
+  return true;
+}
+
+RunSummary run(const std::string& name, const std::vector<std::string>& overrides = {}) {
+  const Scenario sc = load_scenario(name, overrides);
+  return run_scenario(sc).summarize(sc.bands);
+}
+
+class Experiment : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Experiment, RacMeetsEveryBandOfThePaper) {
+  const RunSummary s = run(GetParam());
+  for (const BandCheck& c : s.checks) {
+    EXPECT_NE(c.status, BandCheck::Status::kFail)
+        << c.quantity << ": " << c.value << " > " << c.band;
+    EXPECT_NE(c.status, BandCheck::Status::kNoData) << c.quantity;
+  }
+  EXPECT_TRUE(s.passed());
+}
+
+// the claim of the paper: coordinated control beats mapping the targets to joints by kinematics
+TEST_P(Experiment, KinematicBaselineDoesMeasurablyWorseOnTheEndTips) {
+  const double rac = worst_tip_error(run(GetParam()));
+  const double baseline = worst_tip_error(run(GetParam(), {"controller.type=kinematic"}));
+  EXPECT_GT(baseline, 2.0 * rac) << "RAC " << rac << " m, baseline " << baseline << " m";
+}
+
+// the paper's robustness claim: ±30 % error in the controller model's added mass and drag
+TEST_P(Experiment, RacMeetsTheEndTipBandsWithThirtyPercentModelError) {
+  for (const char* am : {"0.7", "1.3"}) {
+    for (const char* drag : {"0.7", "1.3"}) {
+      const RunSummary s = run(GetParam(), {std::string("controller.added_mass_scale=") + am,
+                                            std::string("controller.drag_scale=") + drag});
+      EXPECT_TRUE(tip_bands_met(s)) << "added mass x" << am << ", drag x" << drag;
+    }
+  }
+}
+
+// eq. 18 as printed (no −ΔW v term) lets the velocity-product part of the momentum rate pile up
+// in the thrust: it runs, and diverges (design §4)
+TEST_P(Experiment, PrintedEquation18RunsAndDiverges) {
+  const RunSummary s = run(GetParam(), {"controller.rac.wdot_term=false"});
+  EXPECT_GT(worst_tip_error(s), 0.1);
+}
+
+// the momentum-difference estimate of ṡ runs; with the dead band and tracker noise it does not
+// hold the vehicle (design §4), but with ideal sensors and thrusters it does the job
+TEST_P(Experiment, MomentumDifferenceEstimatorRuns) {
+  const RunSummary noisy = run(GetParam(), {"controller.rac.sdot_estimator=momentum_difference"});
+  EXPECT_GT(noisy.rows, 0);
+  const RunSummary ideal = run(
+      GetParam(), {"controller.rac.sdot_estimator=momentum_difference", "sensors.position_noise=0",
+                   "sensors.attitude_noise=0", "actuators.dead_band=zero"});
+  EXPECT_GT(ideal.rows, 0);
+  EXPECT_LT(worst_tip_error(ideal), worst_tip_error(noisy));
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, Experiment, ::testing::Values("case1", "case2"));
+
+TEST(Experiment, SameScenarioAndSeedGiveABitIdenticalLog) {
+  const Scenario sc = load_scenario("case1", {"duration=5"});
+  const RunLog a = run_scenario(sc), b = run_scenario(sc);
+  ASSERT_EQ(a.rows(), b.rows());
+  ASSERT_EQ(a.columns(), b.columns());
+  EXPECT_EQ(std::memcmp(a.row(0), b.row(0), sizeof(double) * a.rows() * a.columns()), 0);
+  // and the seed matters: the tracker noise differs
+  const RunLog c = run_scenario(load_scenario("case1", {"duration=5", "seed=7"}));
+  EXPECT_NE(std::memcmp(a.row(0), c.row(0), sizeof(double) * a.rows() * a.columns()), 0);
+}
+
+}  // namespace
+}  // namespace uvms

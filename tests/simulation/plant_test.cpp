@@ -1,0 +1,110 @@
+// The plant: a trimmed robot at rest stays at rest, thrust moves the vehicle the way it points,
+// and the step applies what the actuators hold (design §5-6).
+#include "uvms/simulation/plant.hpp"
+
+#include <gtest/gtest.h>
+
+#include "test_models.hpp"
+#include "uvms/dynamics/forward_dynamics.hpp"
+
+namespace uvms {
+namespace {
+
+// the default robot at the case 1 start (its reference configuration), at rest
+State case1_start(const Model& model) {
+  State s(model);
+  s.phi = model.reference_angles;
+  return s;
+}
+
+SensorSettings ideal_sensors() {
+  SensorSettings s;
+  s.position_noise = 0.0;
+  s.attitude_noise = 0.0;
+  return s;
+}
+
+TEST(Plant, TrimmedRobotAtRestStaysAtRest) {
+  const Model model = test::load_test_model("paper_uvms");
+  const State start = case1_start(model);
+  Plant plant(model, ActuatorSettings{}, SensorSettings{}, start, Vec3::Zero(), 1);
+  plant.thrusters().set_voltages(Eigen::VectorXd::Zero(6));
+  plant.servos().set_velocity_commands(Eigen::VectorXd::Zero(model.njoints()));
+  for (int k = 0; k < 1000; ++k) plant.step(1e-3);
+  EXPECT_NEAR(plant.time(), 1.0, 1e-12);
+  EXPECT_LT((plant.state().r0 - start.r0).norm(), 1e-6);
+  EXPECT_LT(plant.state().q0.angularDistance(start.q0), 1e-6);
+  EXPECT_LT((plant.state().phi - start.phi).norm(), 1e-6);
+  EXPECT_LT(plant.state().zeta.norm(), 1e-6);
+  // the servos hold the arms against their weight in water without saturating
+  EXPECT_GT(plant.applied_input().tail(model.njoints()).norm(), 0.1);
+  EXPECT_FALSE(plant.servos().any_saturated());
+}
+
+TEST(Plant, EachThrusterPairMovesTheVehicleAlongItsDirection) {
+  const Model model = test::load_test_model("paper_uvms");
+  // pairs of the default layout: horizontal (x), vertical (z), lateral (y)
+  const int pairs[3][2] = {{0, 1}, {2, 3}, {4, 5}};
+  const int axis[3] = {0, 2, 1};
+  for (int p = 0; p < 3; ++p) {
+    Plant plant(model, ActuatorSettings{}, ideal_sensors(), case1_start(model), Vec3::Zero(), 1);
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(6);
+    v[pairs[p][0]] = v[pairs[p][1]] = 3.0;
+    plant.thrusters().set_voltages(v);
+
+    // the initial acceleration the held wrench gives, from the plant's own dynamics
+    Data data(plant.model());
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(model.nv());
+    u.head<6>() = plant.thrusters().base_wrench(Mat3::Identity());
+    forward_dynamics(plant.model(), data, plant.state(), Eigen::VectorXd::Zero(model.nv()));
+    u.tail(model.njoints()) = data.bias.tail(model.njoints());  // the servos' holding torques
+    const double a0 = forward_dynamics(plant.model(), data, plant.state(), u)[axis[p]];
+    EXPECT_GT(a0, 0.0);
+
+    for (int k = 0; k < 200; ++k) plant.step(1e-3);
+    const Vec3 velocity = plant.state().zeta.head<3>();
+    const Vec3 displacement = plant.state().r0;
+    // along the thrust, and with about the impulse the initial acceleration predicts
+    EXPECT_GT(velocity[axis[p]], 0.0) << "pair " << p;
+    EXPECT_GT(velocity[axis[p]] / velocity.norm(), 0.99) << "pair " << p;
+    EXPECT_GT(displacement[axis[p]] / displacement.norm(), 0.99) << "pair " << p;
+    EXPECT_NEAR(velocity[axis[p]], a0 * 0.2, 0.05 * a0 * 0.2) << "pair " << p;
+  }
+}
+
+TEST(Plant, StepAppliesTheHeldActuatorOutputs) {
+  const Model model = test::load_test_model("paper_uvms");
+  Plant plant(model, ActuatorSettings{}, ideal_sensors(), case1_start(model), Vec3::Zero(), 1);
+  EXPECT_EQ(plant.applied_input(), Eigen::VectorXd::Zero(model.nv()));
+  // the sensors have sampled the initial state
+  EXPECT_EQ(plant.sensors().measurement().t, 0.0);
+  EXPECT_TRUE(plant.sensors().measurement().new_tracker_sample);
+  EXPECT_EQ(plant.sensors().measurement().joint_angles, model.reference_angles);
+
+  Eigen::VectorXd v(6);
+  v << 2.0, -3.0, 4.0, 1.0, -2.5, 3.5;
+  plant.thrusters().set_voltages(v);
+  Eigen::VectorXd cmd = Eigen::VectorXd::Constant(model.njoints(), 0.2);
+  plant.servos().set_velocity_commands(cmd);
+  const Mat3 R = plant.state().q0.toRotationMatrix();
+  const Vec6 wrench = plant.thrusters().base_wrench(R);
+  plant.step(1e-3);
+  EXPECT_EQ(plant.applied_input().head<6>(), wrench);
+  EXPECT_EQ(plant.applied_input().tail(model.njoints()), plant.servos().last_torques());
+  EXPECT_EQ(plant.sensors().measurement().t, plant.time());
+}
+
+TEST(Plant, OwnsItsModelWithTheGivenCurrent) {
+  const Model model = test::load_test_model("paper_uvms");
+  Plant plant(model, ActuatorSettings{}, ideal_sensors(), case1_start(model), Vec3(0.1, 0, 0), 1);
+  EXPECT_EQ(plant.model().environment.current, Vec3(0.1, 0, 0));
+  EXPECT_EQ(model.environment.current, Vec3::Zero());
+  // the current drags the vehicle downstream
+  for (int k = 0; k < 500; ++k) plant.step(1e-3);
+  EXPECT_GT(plant.state().zeta[0], 0.0);
+  EXPECT_THROW(Plant(model, ActuatorSettings{}, ideal_sensors(), State(), Vec3::Zero(), 1),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace uvms

@@ -1,0 +1,151 @@
+// Joint servos against a pure inertia J φ̈ = τ integrated here: the velocity loop's bandwidth,
+// integral action, limits and anti-windup, and the torque mode's clamp (design §2, §5).
+#include "uvms/simulation/servos.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace uvms {
+namespace {
+
+// a model with one joint: all the servos read are the joint limits
+Model one_joint_model(double torque_limit = 3.8, double speed_limit = 6.5) {
+  Model model;
+  Joint joint;
+  joint.torque_limit = torque_limit;
+  joint.speed_limit = speed_limit;
+  model.joints.push_back(joint);
+  return model;
+}
+
+// a pure inertia under the servo: the torque of each step is held over it, so the rate update
+// is exact; `load` is an external torque on the joint
+struct Inertia {
+  double J;
+  double rate = 0.0;
+  void step(JointServos& servo, double h, double load = 0.0) {
+    const double tau = servo.torques(Eigen::VectorXd::Constant(1, rate), h)[0];
+    rate += (tau + load) / J * h;
+  }
+};
+
+// time for the rate to first reach `fraction` of the command
+double rise_time(JointServos& servo, Inertia& joint, double command, double fraction, double h) {
+  servo.set_velocity_commands(Eigen::VectorXd::Constant(1, command));
+  for (int k = 1; k < 100000; ++k) {
+    joint.step(servo, h);
+    if (joint.rate >= fraction * command) return k * h;
+  }
+  return INFINITY;
+}
+
+TEST(JointServos, GainsFollowTheBandwidthAndInertia) {
+  const Model model = one_joint_model();
+  ActuatorSettings settings;
+  JointServos servo(model, settings, Eigen::VectorXd::Constant(1, 0.05));
+  EXPECT_NEAR(servo.kp()[0], 2 * std::numbers::pi * 10.0 * 0.05, 1e-12);
+  EXPECT_NEAR(servo.ki()[0], servo.kp()[0] * 2 * std::numbers::pi * 2.0, 1e-12);
+  EXPECT_THROW(JointServos(model, settings, Eigen::VectorXd::Zero(1)), std::invalid_argument);
+  EXPECT_THROW(JointServos(model, settings, Eigen::VectorXd::Ones(2)), std::invalid_argument);
+}
+
+TEST(JointServos, ProportionalLoopHasTheSetBandwidth) {
+  // without integral action the loop is first order with time constant 1/(2π f_bw)
+  ActuatorSettings settings;
+  settings.servo_integral_hz = 0.0;
+  JointServos servo(one_joint_model(), settings, Eigen::VectorXd::Constant(1, 0.05));
+  Inertia joint{0.05};
+  const double t63 = rise_time(servo, joint, 1.0, 1.0 - std::exp(-1.0), 1e-5);
+  EXPECT_NEAR(t63, 1.0 / (2 * std::numbers::pi * 10.0), 0.02 / (2 * std::numbers::pi * 10.0));
+}
+
+TEST(JointServos, VelocityStepRisesInAboutOneBandwidthPeriod) {
+  // the default PI loop: 63 % in about 1/(2π · 10 Hz) ≈ 16 ms, whatever the inertia
+  for (const double J : {0.01, 0.05, 0.5}) {
+    JointServos servo(one_joint_model(), ActuatorSettings{}, Eigen::VectorXd::Constant(1, J));
+    Inertia joint{J};
+    const double t63 = rise_time(servo, joint, 0.05, 0.63, 1e-4);
+    const double expected = 1.0 / (2 * std::numbers::pi * 10.0);
+    EXPECT_GT(t63, 0.75 * expected) << "J = " << J;
+    EXPECT_LT(t63, 1.1 * expected) << "J = " << J;
+    EXPECT_FALSE(servo.saturated()[0]);
+  }
+}
+
+TEST(JointServos, IntegralRemovesTheErrorUnderALoad) {
+  JointServos servo(one_joint_model(), ActuatorSettings{}, Eigen::VectorXd::Constant(1, 0.05));
+  Inertia joint{0.05};
+  servo.set_velocity_commands(Eigen::VectorXd::Constant(1, 1.0));
+  for (int k = 0; k < 5000; ++k) joint.step(servo, 1e-3, -1.5);  // 5 s against 1.5 N m
+  EXPECT_NEAR(joint.rate, 1.0, 1e-6);
+  EXPECT_NEAR(servo.last_torques()[0], 1.5, 1e-4);
+}
+
+TEST(JointServos, RespectsTheTorqueLimitWithoutWindup) {
+  // a heavy joint: the step needs far more than 3.8 N m, so the servo saturates and ramps
+  const double J = 1.0;
+  JointServos servo(one_joint_model(), ActuatorSettings{}, Eigen::VectorXd::Constant(1, J));
+  Inertia joint{J};
+  servo.set_velocity_commands(Eigen::VectorXd::Constant(1, 6.0));
+  double peak = 0.0;
+  bool was_saturated = false;
+  for (int k = 0; k < 5000; ++k) {
+    joint.step(servo, 1e-3);
+    EXPECT_LE(std::abs(servo.last_torques()[0]), 3.8);
+    if (k == 100) {
+      EXPECT_TRUE(servo.saturated()[0]);
+      EXPECT_TRUE(servo.any_saturated());
+      // the ramp is the limit torque over the inertia
+      EXPECT_NEAR(joint.rate, 3.8 / J * 0.101, 1e-9);
+    }
+    was_saturated = was_saturated || servo.saturated()[0];
+    peak = std::max(peak, joint.rate);
+  }
+  EXPECT_TRUE(was_saturated);
+  EXPECT_FALSE(servo.saturated()[0]);
+  EXPECT_NEAR(joint.rate, 6.0, 1e-4);
+  // a wound-up integral would overshoot by far more
+  EXPECT_LT(peak, 6.0 * 1.05);
+}
+
+TEST(JointServos, ClampsTheCommandToTheSpeedLimit) {
+  JointServos servo(one_joint_model(), ActuatorSettings{}, Eigen::VectorXd::Constant(1, 0.01));
+  Inertia joint{0.01};
+  servo.set_velocity_commands(Eigen::VectorXd::Constant(1, 100.0));
+  EXPECT_EQ(servo.commands()[0], 6.5);
+  for (int k = 0; k < 2000; ++k) joint.step(servo, 1e-3);
+  EXPECT_NEAR(joint.rate, 6.5, 1e-4);
+  servo.set_velocity_commands(Eigen::VectorXd::Constant(1, -100.0));
+  EXPECT_EQ(servo.commands()[0], -6.5);
+}
+
+TEST(JointServos, TorqueModeClampsToTheLimit) {
+  JointServos servo(one_joint_model(), ActuatorSettings{}, Eigen::VectorXd::Constant(1, 0.05));
+  const Eigen::VectorXd rate = Eigen::VectorXd::Constant(1, 2.0);  // ignored in torque mode
+  servo.set_torque_commands(Eigen::VectorXd::Constant(1, 10.0));
+  EXPECT_EQ(servo.mode(), JointServos::Mode::kTorque);
+  EXPECT_EQ(servo.torques(rate, 1e-3)[0], 3.8);
+  EXPECT_TRUE(servo.saturated()[0]);
+  servo.set_torque_commands(Eigen::VectorXd::Constant(1, -10.0));
+  EXPECT_EQ(servo.torques(rate, 1e-3)[0], -3.8);
+  servo.set_torque_commands(Eigen::VectorXd::Constant(1, 1.25));
+  EXPECT_EQ(servo.torques(rate, 1e-3)[0], 1.25);
+  EXPECT_FALSE(servo.saturated()[0]);
+  // back to velocity mode: a fresh loop
+  servo.set_velocity_commands(Eigen::VectorXd::Zero(1));
+  EXPECT_EQ(servo.mode(), JointServos::Mode::kVelocity);
+  EXPECT_NEAR(servo.torques(Eigen::VectorXd::Zero(1), 1e-3)[0], 0.0, 1e-15);
+}
+
+TEST(JointServos, PreloadHoldsATorqueAtZeroError) {
+  JointServos servo(one_joint_model(), ActuatorSettings{}, Eigen::VectorXd::Constant(1, 0.05));
+  servo.preload(Eigen::VectorXd::Constant(1, -0.7));
+  EXPECT_NEAR(servo.torques(Eigen::VectorXd::Zero(1), 1e-3)[0], -0.7, 1e-14);
+  servo.preload(Eigen::VectorXd::Constant(1, 50.0));  // clamped to the limit
+  EXPECT_NEAR(servo.torques(Eigen::VectorXd::Zero(1), 1e-3)[0], 3.8, 1e-14);
+}
+
+}  // namespace
+}  // namespace uvms
