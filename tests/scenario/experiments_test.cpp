@@ -2,6 +2,7 @@
 // the kinematic baseline, is robust to model error, and the runs are reproducible.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "uvms/scenario/runner.hpp"
@@ -69,16 +70,15 @@ TEST_P(Experiment, PrintedEquation18RunsAndDiverges) {
   EXPECT_GT(worst_tip_error(s), 0.1);
 }
 
-// the momentum-difference estimate of ṡ runs; with the dead band and tracker noise it does not
-// hold the vehicle (design §4), but with ideal sensors and thrusters it does the job
-TEST_P(Experiment, MomentumDifferenceEstimatorRuns) {
-  const RunSummary noisy = run(GetParam(), {"controller.rac.sdot_estimator=momentum_difference"});
-  EXPECT_GT(noisy.rows, 0);
-  const RunSummary ideal = run(
-      GetParam(), {"controller.rac.sdot_estimator=momentum_difference", "sensors.position_noise=0",
-                   "sensors.attitude_noise=0", "actuators.dead_band=zero"});
-  EXPECT_GT(ideal.rows, 0);
-  EXPECT_LT(worst_tip_error(ideal), worst_tip_error(noisy));
+// the momentum-difference estimate of ṡ runs to the end; with the thrusters' dead band and the
+// tracker's noise it does not hold the vehicle (design §4: a demand below the band edge is
+// zeroed, the next ṡ carries no thrust, and the difference multiplies velocity noise by mass
+// over T), where the model estimate does
+TEST_P(Experiment, MomentumDifferenceEstimatorRunsAndIsWorseThanTheModelEstimate) {
+  const RunSummary md = run(GetParam(), {"controller.rac.sdot_estimator=momentum_difference"});
+  EXPECT_EQ(md.rows, 801);
+  EXPECT_TRUE(std::isfinite(worst_tip_error(md)));
+  EXPECT_GT(worst_tip_error(md), worst_tip_error(run(GetParam())));
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, Experiment, ::testing::Values("case1", "case2"));
