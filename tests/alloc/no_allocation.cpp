@@ -7,8 +7,12 @@
 #include <cstdlib>
 #include <new>
 
+#include <memory>
+
 #include "test_models.hpp"
 #include "test_util.hpp"
+#include "uvms/control/kinematic_controller.hpp"
+#include "uvms/control/rac_controller.hpp"
 #include "uvms/dynamics/forward_dynamics.hpp"
 #include "uvms/dynamics/inverse_dynamics.hpp"
 #include "uvms/dynamics/mass_matrix.hpp"
@@ -16,6 +20,7 @@
 #include "uvms/kinematics/kinematics.hpp"
 #include "uvms/momentum/momentum.hpp"
 #include "uvms/scenario/run_log.hpp"
+#include "uvms/scenario/scenario.hpp"
 #include "uvms/simulation/integrator.hpp"
 #include "uvms/simulation/plant.hpp"
 #include "uvms/simulation/thrusters.hpp"
@@ -135,6 +140,44 @@ TEST_P(NoAllocation, RunLogAppendAllocatesNothing) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllModels, NoAllocation, ::testing::ValuesIn(test::test_model_names()));
+
+}  // namespace
+}  // namespace uvms
+
+namespace uvms {
+namespace {
+
+// the controller's update, after its first tick (which may size what it keeps), allocates
+// nothing: RAC with both ṡ estimators and both joint modes, and the kinematic baseline
+TEST(NoAllocation, ControllerUpdateAllocatesNothing) {
+  const Scenario sc = load_scenario("case1");
+  State x0(sc.model);
+  x0.phi = sc.joint_angles;
+  Plant plant(sc.model, sc.actuators, sc.sensors, x0, sc.current, sc.seed);
+  Data data(sc.model);
+  forward_kinematics(sc.model, data, x0);
+  const TipTrajectory trajectory(data.tip_position, sc.trajectory);
+  for (int variant = 0; variant < 4; ++variant) {
+    ControllerSettings c = sc.controller;
+    if (variant == 1) c.rac.sdot_estimator = RacSettings::SdotEstimator::kMomentumDifference;
+    if (variant == 2) c.rac.joint_mode = RacSettings::JointMode::kTorque;
+    std::unique_ptr<Controller> controller;
+    if (variant == 3) {
+      controller = std::make_unique<KinematicController>(sc.model, c, trajectory, sc.base_position,
+                                                         sc.base_rpy, sc.actuators.dead_band);
+    } else {
+      controller = std::make_unique<RacController>(sc.model, c, trajectory, sc.base_position,
+                                                   sc.base_rpy, sc.actuators.dead_band);
+    }
+    controller->update(plant.sensors().measurement(), 0, 0.0);
+    const long before = g_allocations.load();
+    for (int k = 1; k < 20; ++k) {
+      for (int n = 0; n < 50; ++n) plant.step(1e-3);
+      controller->update(plant.sensors().measurement(), k, 0.05 * k);
+    }
+    EXPECT_EQ(g_allocations.load() - before, 0) << "variant " << variant;
+  }
+}
 
 }  // namespace
 }  // namespace uvms
