@@ -247,25 +247,13 @@ std::string builtin_source(const std::string& name) {
 
 Model parse_model(std::string_view yaml_text, const std::string& source) {
   // syntax: one YAML document
-  std::vector<YAML::Node> docs;
-  try {
-    docs = YAML::LoadAll(std::string(yaml_text));
-  } catch (const YAML::Exception& e) {
-    throw InputError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
-                     "YAML syntax error: " + e.msg);
-  }
-  if (docs.empty() || docs[0].IsNull()) throw InputError(source, 0, "", "the model is empty");
-  for (std::size_t i = 1; i < docs.size(); ++i) {
-    if (!docs[i].IsNull()) {
-      throw InputError(source, line_of(docs[i], 0), "", "more than one YAML document");
-    }
-  }
+  const YAML::Node root = detail::load_single_document(yaml_text, source, "model");
 
   // every key, then the consistency check of the assembled model
   Model model;
   const Reader reader(source);
   try {
-    model = read_model(reader, Field{docs[0], "", line_of(docs[0], 1)});
+    model = read_model(reader, Field{root, "", line_of(root, 1)});
   } catch (const YAML::Exception& e) {
     throw InputError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", e.msg);
   }

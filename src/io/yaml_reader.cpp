@@ -257,4 +257,23 @@ std::optional<double> Reader::read_angle(const Field& f, const std::string& key,
   return std::nullopt;
 }
 
+YAML::Node load_single_document(std::string_view text, const std::string& source,
+                                const std::string& what) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(std::string(text));
+  } catch (const YAML::Exception& e) {
+    throw InputError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
+                     "YAML syntax error: " + e.msg);
+  }
+  if (docs.empty() || docs[0].IsNull())
+    throw InputError(source, 0, "", "the " + what + " is empty");
+  for (std::size_t i = 1; i < docs.size(); ++i) {
+    if (!docs[i].IsNull()) {
+      throw InputError(source, line_of(docs[i], 0), "", "more than one YAML document");
+    }
+  }
+  return docs[0];
+}
+
 }  // namespace uvms::detail

@@ -42,6 +42,11 @@ bool is_string(const YAML::Node& node);
 /// What the node is, for "expected X, got Y".
 std::string describe(const YAML::Node& node);
 
+/// The one YAML document of `text`: throws InputError naming `source` for a syntax error (with
+/// its line), an empty text ("the WHAT is empty") or more than one document.
+YAML::Node load_single_document(std::string_view text, const std::string& source,
+                                const std::string& what);
+
 /// ASCII lower case.
 std::string to_lower(std::string s);
 

@@ -570,30 +570,18 @@ nlohmann::ordered_json to_json_list(const Vec6& v) { return to_json_list(Eigen::
 Scenario parse_scenario(std::string_view yaml_text, const std::string& source,
                         const std::vector<std::string>& overrides) {
   // syntax: one YAML document
-  std::vector<YAML::Node> docs;
-  try {
-    docs = YAML::LoadAll(std::string(yaml_text));
-  } catch (const YAML::Exception& e) {
-    throw InputError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
-                     "YAML syntax error: " + e.msg);
-  }
-  if (docs.empty() || docs[0].IsNull()) throw InputError(source, 0, "", "the scenario is empty");
-  for (std::size_t i = 1; i < docs.size(); ++i) {
-    if (!docs[i].IsNull()) {
-      throw InputError(source, line_of(docs[i], 0), "", "more than one YAML document");
-    }
-  }
-  if (!docs[0].IsMap()) {
-    throw InputError(source, line_of(docs[0], 1), "",
-                     "expected a map of keys at the top level, got " + detail::describe(docs[0]));
+  const YAML::Node root = detail::load_single_document(yaml_text, source, "scenario");
+  if (!root.IsMap()) {
+    throw InputError(source, line_of(root, 1), "",
+                     "expected a map of keys at the top level, got " + detail::describe(root));
   }
 
   // overrides edit the tree; then every key is read and checked
-  const std::map<std::string, std::string> overridden = apply_overrides(docs[0], overrides);
+  const std::map<std::string, std::string> overridden = apply_overrides(root, overrides);
   Reader reader(source);
   reader.set_overrides(&overridden);
   try {
-    return read_scenario(reader, Field{docs[0], "", line_of(docs[0], 1)}, source, overridden);
+    return read_scenario(reader, Field{root, "", line_of(root, 1)}, source, overridden);
   } catch (const YAML::Exception& e) {
     throw InputError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", e.msg);
   }

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "input_error_check.hpp"
 #include "test_models.hpp"
 #include "uvms/math/rotation.hpp"
 #include "uvms/model/error.hpp"
@@ -23,57 +24,20 @@ const std::string kSource = "bad.yaml";
 
 std::string paper_text() { return std::string(builtin_model_text("paper_uvms")); }
 
-// 1-based line of the nth occurrence of `what` in `text`
-int line_of(const std::string& text, const std::string& what, int nth = 1) {
-  std::size_t pos = std::string::npos;
-  for (int k = 0; k < nth; ++k) {
-    pos = text.find(what, pos == std::string::npos ? 0 : pos + 1);
-    if (pos == std::string::npos) {
-      ADD_FAILURE() << "'" << what << "' not found " << nth << " times";
-      return -1;
-    }
-  }
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
-}
+using test::Edited;
+using test::line_of;
 
-/// A model text with one edit and the line of the edit.
-struct Edited {
-  std::string text;
-  int line;
-};
-
-// `base` with the nth occurrence of `from` replaced by `to`
+// the default model's text with the nth occurrence of `from` replaced by `to`
 Edited edit(const std::string& from, const std::string& to, int nth = 1,
             const std::string& base = paper_text()) {
-  Edited e{base, line_of(base, from, nth)};
-  std::size_t pos = 0;
-  for (int k = 0; k < nth; ++k) pos = e.text.find(from, k == 0 ? 0 : pos + 1);
-  if (pos != std::string::npos) e.text.replace(pos, from.size(), to);
-  return e;
+  return test::edit_text(base, from, to, nth);
 }
 
 // parse_model(text, "bad.yaml") throws InputError with this key and line, and a message that
 // reads "bad.yaml:LINE: KEY: ..." and contains `what`
 ::testing::AssertionResult fails_with(const std::string& text, const std::string& key, int line,
                                       const std::string& what) {
-  try {
-    parse_model(text, kSource);
-  } catch (const InputError& e) {
-    std::string prefix = kSource;
-    if (line > 0) prefix += ":" + std::to_string(line);
-    prefix += ": ";
-    if (!key.empty()) prefix += key + ": ";
-    const std::string message = e.what();
-    if (e.file() == kSource && e.key() == key && e.line() == line && message.starts_with(prefix) &&
-        message.find(what) != std::string::npos) {
-      return ::testing::AssertionSuccess();
-    }
-    return ::testing::AssertionFailure() << "message '" << message << "' does not start with '"
-                                         << prefix << "' or lacks '" << what << "'";
-  } catch (const std::exception& e) {
-    return ::testing::AssertionFailure() << "threw another exception: " << e.what();
-  }
-  return ::testing::AssertionFailure() << "did not throw";
+  return test::throws_input_error([&] { parse_model(text, kSource); }, kSource, key, line, what);
 }
 
 ::testing::AssertionResult fails_with(const Edited& e, const std::string& key,

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "input_error_check.hpp"
 #include "uvms/io/model_io.hpp"
 #include "uvms/math/rotation.hpp"
 #include "uvms/model/error.hpp"
@@ -46,25 +47,12 @@ std::string edit(const std::string& from, const std::string& to, std::string bas
 ::testing::AssertionResult fails_with(const std::string& text, const std::string& key, int line,
                                       const std::string& what) {
   static const Model model = default_model();
-  try {
-    Eigen::VectorXd u;
-    parse_state(text, kSource, model, &u);
-  } catch (const InputError& e) {
-    std::string prefix = kSource;
-    if (line > 0) prefix += ":" + std::to_string(line);
-    prefix += ": ";
-    if (!key.empty()) prefix += key + ": ";
-    const std::string message = e.what();
-    if (e.file() == kSource && e.key() == key && e.line() == line && message.starts_with(prefix) &&
-        message.find(what) != std::string::npos) {
-      return ::testing::AssertionSuccess();
-    }
-    return ::testing::AssertionFailure() << "message '" << message << "' does not start with '"
-                                         << prefix << "' or lacks '" << what << "'";
-  } catch (const std::exception& e) {
-    return ::testing::AssertionFailure() << "threw another exception: " << e.what();
-  }
-  return ::testing::AssertionFailure() << "did not throw";
+  return test::throws_input_error(
+      [&] {
+        Eigen::VectorXd u;
+        parse_state(text, kSource, model, &u);
+      },
+      kSource, key, line, what);
 }
 
 TEST(StateIo, ParsesEveryField) {

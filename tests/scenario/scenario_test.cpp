@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "input_error_check.hpp"
 #include "uvms/io/model_io.hpp"
 #include "uvms/model/error.hpp"
 
@@ -24,33 +25,13 @@ const std::string kSource = "bad.yaml";
 
 std::string case1_text() { return std::string(builtin_scenario_text("case1")); }
 
-// 1-based line of the nth occurrence of `what` in `text`
-int line_of(const std::string& text, const std::string& what, int nth = 1) {
-  std::size_t pos = std::string::npos;
-  for (int k = 0; k < nth; ++k) {
-    pos = text.find(what, pos == std::string::npos ? 0 : pos + 1);
-    if (pos == std::string::npos) {
-      ADD_FAILURE() << "'" << what << "' not found " << nth << " times";
-      return -1;
-    }
-  }
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
-}
+using test::Edited;
+using test::line_of;
 
-/// A scenario text with one edit and the line of the edit.
-struct Edited {
-  std::string text;
-  int line;
-};
-
-// `base` with the nth occurrence of `from` replaced by `to`
+// case 1's text with the nth occurrence of `from` replaced by `to`
 Edited edit(const std::string& from, const std::string& to, int nth = 1,
             const std::string& base = case1_text()) {
-  Edited e{base, line_of(base, from, nth)};
-  std::size_t pos = 0;
-  for (int k = 0; k < nth; ++k) pos = e.text.find(from, k == 0 ? 0 : pos + 1);
-  if (pos != std::string::npos) e.text.replace(pos, from.size(), to);
-  return e;
+  return test::edit_text(base, from, to, nth);
 }
 
 // parse_scenario(text, "bad.yaml", overrides) throws InputError from `source` with this key and
@@ -59,24 +40,8 @@ Edited edit(const std::string& from, const std::string& to, int nth = 1,
                                       const std::string& what,
                                       const std::vector<std::string>& overrides = {},
                                       const std::string& source = kSource) {
-  try {
-    parse_scenario(text, kSource, overrides);
-  } catch (const InputError& e) {
-    std::string prefix = source;
-    if (line > 0) prefix += ":" + std::to_string(line);
-    prefix += ": ";
-    if (!key.empty()) prefix += key + ": ";
-    const std::string message = e.what();
-    if (e.file() == source && e.key() == key && e.line() == line && message.starts_with(prefix) &&
-        message.find(what) != std::string::npos) {
-      return ::testing::AssertionSuccess();
-    }
-    return ::testing::AssertionFailure() << "message '" << message << "' does not start with '"
-                                         << prefix << "' or lacks '" << what << "'";
-  } catch (const std::exception& e) {
-    return ::testing::AssertionFailure() << "threw another exception: " << e.what();
-  }
-  return ::testing::AssertionFailure() << "did not throw";
+  return test::throws_input_error([&] { parse_scenario(text, kSource, overrides); }, source, key,
+                                  line, what);
 }
 
 ::testing::AssertionResult fails_with(const Edited& e, const std::string& key,
