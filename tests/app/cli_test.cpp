@@ -540,3 +540,44 @@ TEST_F(Cli, UnknownFlagAndMissingStateOption) {
 
 }  // namespace
 }  // namespace uvms
+
+namespace uvms {
+namespace {
+
+// `uvms run` writes the log and the summary, prints the table and exits 0 (a missed band is a
+// result, not an error)
+TEST_F(Cli, RunWritesTheLogTheSummaryAndTheTable) {
+  const fs::path out = dir_ / "run";
+  const RunResult r = run("run case1 --set duration=2 --out " + shell_quote(out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("base attitude error (rad)"), std::string::npos) << r.out;
+  const std::string csv = read_file(out / "log.csv");
+  EXPECT_EQ(csv.rfind("t_s,", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 41);  // header + ticks at 0 … 2 s
+  const json summary = json::parse(read_file(out / "summary.json"));
+  EXPECT_EQ(summary["settings"]["overrides"][0], "duration=2");
+  // a tracker noise of 0.05 rad, far beyond what the gains can hold, misses bands: exit 0 still
+  const RunResult noisy =
+      run("run case1 --set duration=2 --set sensors.attitude_noise=0.05 --out " +
+          shell_quote((dir_ / "noisy").string()));
+  EXPECT_EQ(noisy.exit_code, 0) << noisy.err;
+  EXPECT_FALSE(json::parse(read_file(dir_ / "noisy" / "summary.json"))["passed"].get<bool>());
+}
+
+TEST_F(Cli, RunWithABadOverrideOrScenarioFails) {
+  RunResult r = run("run case1 --set controller.rac.wdot=true --out x");
+  EXPECT_EQ(r.exit_code, kExitBadInput);
+  EXPECT_NE(r.err.find("--set: controller.rac.wdot: unknown key"), std::string::npos) << r.err;
+  r = run("run case1 --set controller.rac.wdot_term=maybe --out x");
+  EXPECT_EQ(r.exit_code, kExitBadInput);
+  EXPECT_NE(r.err.find("controller.rac.wdot_term"), std::string::npos) << r.err;
+  r = run("run case1 --set duration --out x");
+  EXPECT_EQ(r.exit_code, kExitBadInput);
+  EXPECT_NE(r.err.find("KEY=VALUE"), std::string::npos) << r.err;
+  r = run("run no_such_scenario.yaml");
+  EXPECT_EQ(r.exit_code, kExitBadInput);
+  EXPECT_NE(r.err.find("no_such_scenario.yaml"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace uvms
