@@ -15,11 +15,32 @@ option(UVMS_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 # -march=native is part of the library's interface: Eigen's fixed-size types in the public
 # structs must have the same alignment in the library and in every program that uses it.
 option(UVMS_NATIVE "Compile for this machine's CPU (exported to consumers)" ON)
+# MuJoCo is only for the independent-engine checks (tests/mujoco, bench/mujoco_bench.cpp): the
+# library and the tool never link it.
+option(UVMS_WITH_MUJOCO "Build the MuJoCo cross-check tests and benchmarks (needs libmujoco-dev)" ON)
 
 include(GNUInstallDirs)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+if(UVMS_WITH_MUJOCO AND (UVMS_BUILD_TESTS OR UVMS_BUILD_BENCHMARKS))
+  find_package(mujoco 2.2 CONFIG)
+  if(NOT mujoco_FOUND)
+    message(FATAL_ERROR "MuJoCo not found: install libmujoco-dev (scripts/install-deps.sh) or "
+      "configure with -DUVMS_WITH_MUJOCO=OFF to build without the MuJoCo checks")
+  endif()
+  # Debian's libmujoco-dev 2.2.2 lists /usr/include/libqhull_r/ among the target's include
+  # directories without depending on libqhull-dev, and CMake rejects a missing one: keep those
+  # that exist (MuJoCo's public headers need none of the others)
+  get_target_property(_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+  set(_mujoco_existing "")
+  foreach(dir IN LISTS _mujoco_includes)
+    if(EXISTS "${dir}")
+      list(APPEND _mujoco_existing "${dir}")
+    endif()
+  endforeach()
+  set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mujoco_existing}")
+endif()
 
 # ---- embedded built-in models and scenarios -------------------------------------------------
 # every models/*.yaml and scenarios/*.yaml is compiled into the library as a raw string
@@ -64,6 +85,8 @@ if(UVMS_BUILD_APP)
   target_link_libraries(uvms_app PRIVATE uvms::uvms CLI11::CLI11 nlohmann_json::nlohmann_json)
   target_compile_options(uvms_app PRIVATE -Wall -Wextra -Wpedantic)
   install(TARGETS uvms_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  # `uvms plot` runs this script, found at <bin>/../share/uvms/uvms_plot.py
+  install(PROGRAMS scripts/uvms_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/uvms)
 endif()
 
 # ---- install and package config -------------------------------------------------------------

@@ -27,4 +27,18 @@ void add_dynamics(CLI::App& app);
 /// the paper's bands; exits non-zero only for an invalid scenario.
 void add_run(CLI::App& app);
 
+/// `uvms plot DIR [DIR2 ...] [--format png|pdf|svg] [--out OUTDIR] [--prefix PREFIX]`
+/// (plot_command.cpp): figures like the paper's Figs. 5-9 from one run directory (vehicle, arms,
+/// robot3d), or comparison figures of several runs' errors (comparison_tips, comparison_base),
+/// drawn by scripts/uvms_plot.py with matplotlib. Throws InputError for a missing or malformed
+/// run directory, log.csv or summary.json, std::runtime_error when no Python with matplotlib or
+/// no plot script is found, or the script fails.
+void add_plot(CLI::App& app);
+
+/// `uvms export mjcf MODEL [-o FILE] [--fluid] [--no-gravity] [--timestep H]`
+/// (export_command.cpp): writes the model as MuJoCo MJCF (uvms/io/mjcf_export.hpp) to FILE or
+/// standard output. Throws InputError for a bad model, std::runtime_error if FILE cannot be
+/// written.
+void add_export(CLI::App& app);
+
 }  // namespace uvms::app

@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   uvms::app::add_model_check(app);
   uvms::app::add_dynamics(app);
   uvms::app::add_run(app);
+  uvms::app::add_plot(app);
+  uvms::app::add_export(app);
 
   // the subcommands run inside parse(), so their exceptions arrive here too
   try {

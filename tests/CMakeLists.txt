@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 file(GLOB_RECURSE UVMS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(FILTER UVMS_TEST_SOURCES EXCLUDE REGEX "/mujoco/")  # their own program, below
 add_executable(uvms_tests ${UVMS_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_models.cpp)
 target_include_directories(uvms_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(uvms_tests PRIVATE uvms::uvms GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
@@ -31,3 +32,15 @@ add_test(NAME install.find_package_consumer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_check
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
 set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 600)
+
+# The cross-check against MuJoCo (design §9: an independent engine) is its own program, the only
+# one that links MuJoCo.
+if(TARGET mujoco::mujoco)
+  file(GLOB UVMS_MUJOCO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mujoco/*_test.cpp)
+  add_executable(uvms_mujoco_tests ${UVMS_MUJOCO_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_models.cpp)
+  target_include_directories(uvms_mujoco_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(uvms_mujoco_tests PRIVATE uvms::uvms mujoco::mujoco GTest::gtest GTest::gtest_main)
+  target_compile_definitions(uvms_mujoco_tests PRIVATE
+    UVMS_TEST_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+  gtest_discover_tests(uvms_mujoco_tests DISCOVERY_TIMEOUT 60)
+endif()

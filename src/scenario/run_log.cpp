@@ -118,6 +118,8 @@ RunLog::RunLog(const Model& model, JointCommandUnit unit, double duration, doubl
   layout_.base = static_cast<int>(names_.size());
   for (const char* a : kXyz) add(std::string("base_") + a + "_m");
   for (const char* a : kRpy) add(std::string("base_") + a + "_rad");
+  layout_.q = static_cast<int>(names_.size());
+  for (const Joint& j : model.joints) add("q_" + sanitize(j.name) + "_rad");
   layout_.cmd = static_cast<int>(names_.size());
   const char* cmd_unit = unit == JointCommandUnit::kRate ? "_rad_s" : "_Nm";
   for (const Joint& j : model.joints) add("cmd_" + sanitize(j.name) + cmd_unit);

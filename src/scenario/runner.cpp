@@ -38,8 +38,8 @@ std::unique_ptr<Controller> make_controller(const Scenario& sc, const TipTraject
                                          sc.actuators.dead_band);
 }
 
-// one log row: time, thrust acting, true vehicle pose and error, joint commands, tips desired,
-// true and error, cond(W), saturation flags
+// one log row: time, thrust acting, true vehicle pose and error, true joint angles, joint
+// commands, tips desired, true and error, cond(W), saturation flags
 void record(RunLog& log, double t, const Plant& plant, const Data& truth,
             const TipTrajectory& trajectory, const Scenario& sc, const ControlCommand& cmd) {
   const RunLog::Layout& c = log.layout();
@@ -55,7 +55,10 @@ void record(RunLog& log, double t, const Plant& plant, const Data& truth,
     row[c.base_err + i] = sc.base_position[i] - plant.state().r0[i];
     row[c.base_err + 3 + i] = wrap_angle(sc.base_rpy[i] - rpy[i]);
   }
-  for (int j = 0; j < sc.model.njoints(); ++j) row[c.cmd + j] = cmd.joint[j];
+  for (int j = 0; j < sc.model.njoints(); ++j) {
+    row[c.q + j] = plant.state().phi[j];
+    row[c.cmd + j] = cmd.joint[j];
+  }
   for (int a = 0; a < sc.model.narms(); ++a) {
     const Vec3 des = trajectory.position(a, t);
     for (int i = 0; i < 3; ++i) {

@@ -579,5 +579,29 @@ TEST_F(Cli, RunWithABadOverrideOrScenarioFails) {
   EXPECT_NE(r.err.find("no_such_scenario.yaml"), std::string::npos) << r.err;
 }
 
+TEST_F(Cli, ExportMjcfWritesTheFileOrStandardOutput) {
+  const RunResult to_file = run("export mjcf paper_uvms -o " + shell_quote(path("robot.xml")));
+  ASSERT_EQ(to_file.exit_code, 0) << to_file.err;
+  EXPECT_TRUE(to_file.out.empty()) << to_file.out;
+  const std::string xml = read_file(path("robot.xml"));
+  EXPECT_NE(xml.find("<mujoco model=\"paper_uvms\">"), std::string::npos) << xml;
+  EXPECT_NE(xml.find("gravity=\"0 0 9.81\""), std::string::npos);
+  const RunResult to_stdout = run("export mjcf paper_uvms");
+  ASSERT_EQ(to_stdout.exit_code, 0) << to_stdout.err;
+  EXPECT_EQ(to_stdout.out, xml);
+  const RunResult flags = run("export mjcf default --fluid --no-gravity --timestep 0.002");
+  ASSERT_EQ(flags.exit_code, 0) << flags.err;
+  EXPECT_NE(flags.out.find("fluidshape=\"ellipsoid\""), std::string::npos);
+  EXPECT_NE(flags.out.find("gravity=\"0 0 0\""), std::string::npos);
+  EXPECT_NE(flags.out.find("timestep=\"0.002\""), std::string::npos);
+}
+
+TEST_F(Cli, ExportMjcfOfABadModelOrWithoutAFormatFails) {
+  const std::string missing = path("no_such_model.yaml");
+  expect_bad_input(run("export mjcf " + shell_quote(missing)), {missing});
+  EXPECT_NE(run("export paper_uvms").exit_code, 0);
+  EXPECT_NE(run("export mjcf paper_uvms --timestep 0").exit_code, 0);
+}
+
 }  // namespace
 }  // namespace uvms

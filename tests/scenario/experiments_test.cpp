@@ -2,9 +2,12 @@
 // the kinematic baseline, is robust to model error, and the runs are reproducible.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
+#include "uvms/kinematics/kinematics.hpp"
+#include "uvms/math/rotation.hpp"
 #include "uvms/scenario/runner.hpp"
 #include "uvms/scenario/scenario.hpp"
 
@@ -92,6 +95,34 @@ TEST(Experiment, SameScenarioAndSeedGiveABitIdenticalLog) {
   // and the seed matters: the tracker noise differs
   const RunLog c = run_scenario(load_scenario("case1", {"duration=5", "seed=7"}));
   EXPECT_NE(std::memcmp(a.row(0), c.row(0), sizeof(double) * a.rows() * a.columns()), 0);
+}
+
+// the logged joint angles and vehicle pose are the true state: forward kinematics of them gives
+// the logged true end-tips (what `uvms plot` relies on to draw the robot), and the first row
+// holds the scenario's initial angles
+TEST(Experiment, LoggedJointAnglesAndPoseReproduceTheLoggedTips) {
+  const Scenario sc = load_scenario("case2", {"duration=3"});
+  const RunLog log = run_scenario(sc);
+  const RunLog::Layout& l = log.layout();
+  const int nj = sc.model.njoints();
+  for (int j = 0; j < nj; ++j) EXPECT_EQ(log(0, l.q + j), sc.joint_angles[j]) << j;
+  Data data(sc.model);
+  State state(sc.model);
+  double moved = 0.0;
+  for (int r = 0; r < log.rows(); ++r) {
+    state.r0 = Vec3(log(r, l.base), log(r, l.base + 1), log(r, l.base + 2));
+    state.q0 = Eigen::Quaterniond(
+        rpy_to_matrix(Vec3(log(r, l.base + 3), log(r, l.base + 4), log(r, l.base + 5))));
+    for (int j = 0; j < nj; ++j) state.phi[j] = log(r, l.q + j);
+    forward_kinematics(sc.model, data, state);
+    for (int a = 0; a < sc.model.narms(); ++a) {
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(data.tip_position[a][i], log(r, l.tip[a] + i), 1e-12) << r << " " << a;
+      }
+    }
+    moved = std::max(moved, std::abs(log(r, l.q) - log(0, l.q)));
+  }
+  EXPECT_GT(moved, 1e-3);  // the right arm's first joint turns in case 2
 }
 
 }  // namespace

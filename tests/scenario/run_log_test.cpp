@@ -37,14 +37,14 @@ TEST(RunLog, ColumnsFollowTheScheme) {
   const Model model = default_model();
   const RunLog log(model, JointCommandUnit::kRate, 40.0, 0.05);
   const std::vector<std::string>& n = log.names();
-  // t, 6 thrust, 6 + 6 base, 6 commands, 9 per arm, cond_W, 6 + 6 saturation flags
-  EXPECT_EQ(log.columns(), 1 + 6 + 12 + 6 + 18 + 1 + 12);
+  // t, 6 thrust, 6 + 6 base, 6 angles, 6 commands, 9 per arm, cond_W, 6 + 6 saturation flags
+  EXPECT_EQ(log.columns(), 1 + 6 + 12 + 6 + 6 + 18 + 1 + 12);
   EXPECT_EQ(n[0], "t_s");
   for (const char* name :
        {"thrust_fx_N", "thrust_tz_Nm", "base_err_x_m", "base_err_yaw_rad", "base_x_m",
-        "base_roll_rad", "cmd_right_1_rad_s", "cmd_left_3_rad_s", "tipR_des_x_m", "tipR_y_m",
-        "tipR_err_z_m", "tipL_err_z_m", "cond_W", "sat_horizontal_port", "sat_lateral_bottom",
-        "sat_right_1", "sat_left_3"}) {
+        "base_roll_rad", "q_right_1_rad", "q_left_3_rad", "cmd_right_1_rad_s", "cmd_left_3_rad_s",
+        "tipR_des_x_m", "tipR_y_m", "tipR_err_z_m", "tipL_err_z_m", "cond_W", "sat_horizontal_port",
+        "sat_lateral_bottom", "sat_right_1", "sat_left_3"}) {
     EXPECT_TRUE(has(n, name)) << name;
   }
   EXPECT_EQ(log.arm_tag(0), "R");
@@ -55,6 +55,9 @@ TEST(RunLog, ColumnsFollowTheScheme) {
   EXPECT_EQ(n[l.thrust + 3], "thrust_tx_Nm");
   EXPECT_EQ(n[l.base_err + 4], "base_err_pitch_rad");
   EXPECT_EQ(n[l.base + 2], "base_z_m");
+  EXPECT_EQ(n[l.q], "q_right_1_rad");
+  EXPECT_EQ(n[l.q + 5], "q_left_3_rad");
+  EXPECT_EQ(l.cmd, l.q + 6);
   EXPECT_EQ(n[l.cmd + 4], "cmd_left_2_rad_s");
   EXPECT_EQ(n[l.tip_des[1] + 1], "tipL_des_y_m");
   EXPECT_EQ(n[l.tip[0] + 2], "tipR_z_m");
@@ -69,6 +72,7 @@ TEST(RunLog, ColumnsFollowTheScheme) {
   const RunLog torque(model, JointCommandUnit::kTorque, 1.0, 0.05);
   EXPECT_TRUE(has(torque.names(), "cmd_right_1_Nm"));
   EXPECT_FALSE(has(torque.names(), "cmd_right_1_rad_s"));
+  EXPECT_TRUE(has(torque.names(), "q_right_1_rad"));  // the angles keep their unit
 
   // room for t = 0, T, …, 40 s
   EXPECT_EQ(log.capacity(), 801);
@@ -96,6 +100,7 @@ TEST(RunLog, ColumnNamesAreUniqueAndCsvSafe) {
   EXPECT_TRUE(has(log.names(), "sat_right_1"));
   EXPECT_TRUE(has(log.names(), "sat_right_1_2"));
   EXPECT_TRUE(has(log.names(), "cmd_right_2__elbow__rad_s"));
+  EXPECT_TRUE(has(log.names(), "q_right_2__elbow__rad"));
   std::set<std::string> unique(log.names().begin(), log.names().end());
   EXPECT_EQ(unique.size(), log.names().size());
 }

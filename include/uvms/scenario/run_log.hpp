@@ -10,6 +10,7 @@
 ///   thrust_fx_N thrust_fy_N thrust_fz_N thrust_tx_Nm thrust_ty_Nm thrust_tz_Nm  (Σ_I);
 ///   base_err_x_m … base_err_z_m base_err_roll_rad base_err_pitch_rad base_err_yaw_rad;
 ///   base_x_m … base_z_m base_roll_rad base_pitch_rad base_yaw_rad;
+///   q_<joint>_rad per joint (true joint angles);
 ///   cmd_<joint>_rad_s (velocity mode) or cmd_<joint>_Nm (torque mode), per joint;
 ///   per arm: tip<Arm>_des_{x,y,z}_m, tip<Arm>_{x,y,z}_m, tip<Arm>_err_{x,y,z}_m;
 ///   cond_W;
@@ -96,6 +97,7 @@ class RunLog {
     int thrust = 0;            ///< 6: thrust_fx_N … thrust_tz_Nm
     int base_err = 0;          ///< 6: base_err_x_m … base_err_yaw_rad
     int base = 0;              ///< 6: base_x_m … base_yaw_rad
+    int q = 0;                 ///< njoints: q_<joint>_rad
     int cmd = 0;               ///< njoints: cmd_<joint>_…
     std::vector<int> tip_des;  ///< per arm, 3: tip<Arm>_des_x_m …
     std::vector<int> tip;      ///< per arm, 3: tip<Arm>_x_m …

@@ -1,0 +1,68 @@
+// `uvms export mjcf MODEL [-o FILE] [--fluid] [--no-gravity] [--timestep H]`: the model as a
+// MuJoCo MJCF file (include/uvms/io/mjcf_export.hpp), for cross-checks with an independent engine
+// (design §9) and side-by-side benchmarks.
+#include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "commands.hpp"
+#include "uvms/io/mjcf_export.hpp"
+#include "uvms/io/model_io.hpp"
+
+namespace uvms::app {
+
+namespace {
+
+struct ExportOptions {
+  std::string model;
+  std::string out = "-";  // "-": standard output
+  bool fluid = false;
+  bool no_gravity = false;
+  double timestep = 1e-3;
+};
+
+void run_export_mjcf(const ExportOptions& opt) {
+  Model model = load_model(opt.model);
+  if (opt.no_gravity) model.effects.gravity = false;
+  MjcfOptions mjcf;
+  mjcf.fluid = opt.fluid;
+  mjcf.timestep = opt.timestep;
+  const std::string text = to_mjcf(model, mjcf);
+
+  if (opt.out == "-") {
+    std::cout << text;
+    return;
+  }
+  std::ofstream out(opt.out, std::ios::binary);
+  if (out) out << text;
+  if (!out.good()) {
+    throw std::runtime_error("cannot write " + opt.out + " (" + std::strerror(errno) + ")");
+  }
+}
+
+}  // namespace
+
+void add_export(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand("export", "Export a model to another format");
+  cmd->require_subcommand(1);
+  CLI::App* mjcf = cmd->add_subcommand(
+      "mjcf", "Write the model as MuJoCo MJCF (XML): rigid bodies, joints, gravity, sites");
+  auto opt = std::make_shared<ExportOptions>();
+  mjcf->add_option("MODEL", opt->model, "Model file (YAML) or built-in name (paper_uvms, default)")
+      ->required();
+  mjcf->add_option("-o,--out", opt->out, "Output file; - (default) for standard output")
+      ->type_name("FILE");
+  mjcf->add_flag("--fluid", opt->fluid,
+                 "Switch on MuJoCo's ellipsoid fluid model (density = the model's, viscosity 0)");
+  mjcf->add_flag("--no-gravity", opt->no_gravity, "Export with zero gravity");
+  mjcf->add_option("--timestep", opt->timestep, "MuJoCo's time step, s (default 0.001)")
+      ->check(CLI::PositiveNumber);
+  mjcf->callback([opt]() { run_export_mjcf(*opt); });
+}
+
+}  // namespace uvms::app

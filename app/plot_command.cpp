@@ -1,0 +1,496 @@
+// `uvms plot DIR [DIR2 ...] [--format png|pdf|svg] [--out OUTDIR] [--prefix PREFIX]` (design §8):
+// figures like the paper's Figs. 5-9 from run directories. This side reads and checks every
+// run's log.csv and summary.json, loads the run's model, computes the robot's geometry in Σ_I at
+// the first and the last logged tick by forward kinematics, and hands it all to
+// scripts/uvms_plot.py (matplotlib) as one small JSON file; the script knows no kinematics.
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "commands.hpp"
+#include "json_output.hpp"
+#include "uvms/io/model_io.hpp"
+#include "uvms/kinematics/kinematics.hpp"
+#include "uvms/math/rotation.hpp"
+#include "uvms/model/data.hpp"
+#include "uvms/model/error.hpp"
+#include "uvms/model/state.hpp"
+#include "uvms/scenario/run_log.hpp"
+
+extern char** environ;
+
+namespace uvms::app {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+constexpr const char* kNoMatplotlib =
+    "uvms plot needs matplotlib: apt-get install python3-matplotlib (Debian's /usr/bin/python3 "
+    "has Debian's packages)";
+
+struct PlotOptions {
+  std::vector<std::string> dirs;
+  std::string format = "png";
+  std::string out;
+  std::string prefix;
+};
+
+// one run directory, read and checked
+struct Run {
+  fs::path dir;
+  std::string log_path, summary_path;
+  json summary;
+  std::vector<std::string> header;
+  std::vector<double> first, last;  // the first and the last data rows
+  int rows = 0;
+};
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "", std::string("cannot read (") + std::strerror(errno) + ")");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::vector<std::string_view> split_cells(std::string_view line) {
+  std::vector<std::string_view> cells;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    cells.push_back(line.substr(start, comma == std::string_view::npos ? comma : comma - start));
+    if (comma == std::string_view::npos) return cells;
+    start = comma + 1;
+  }
+}
+
+// a number as `uvms run` writes it (%.17g, nan for an unfilled entry); nullopt if it is not one
+std::optional<double> parse_number(std::string_view cell) {
+  double x = 0.0;
+  const char* end = cell.data() + cell.size();
+  const auto [ptr, ec] = std::from_chars(cell.data(), end, x);
+  if (ec != std::errc() || ptr != end || cell.empty()) return std::nullopt;
+  return x;
+}
+
+// log.csv: a header of column names, then rows of as many numbers; keeps the first and last rows
+void read_log(Run& run) {
+  const std::string text = read_text(run.log_path);
+  std::istringstream in(text);
+  std::string line;
+  int line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line_no == 1) {
+      for (std::string_view c : split_cells(line)) run.header.emplace_back(c);
+      if (run.header.front() != "t_s") {
+        throw InputError(run.log_path, 1, "",
+                         "not a log of `uvms run`: the header's first column is '" +
+                             run.header.front().substr(0, 40) + "', expected t_s");
+      }
+      continue;
+    }
+    if (line.empty()) {
+      throw InputError(run.log_path, line_no, "", "empty line inside the table");
+    }
+    const std::vector<std::string_view> cells = split_cells(line);
+    if (cells.size() != run.header.size()) {
+      throw InputError(run.log_path, line_no, "",
+                       std::to_string(cells.size()) + " cells, but the header has " +
+                           std::to_string(run.header.size()) + " columns");
+    }
+    std::vector<double> row(cells.size());
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      const std::optional<double> x = parse_number(cells[c]);
+      if (!x) {
+        throw InputError(run.log_path, line_no, "column " + run.header[c],
+                         "'" + std::string(cells[c].substr(0, 40)) + "' is not a number");
+      }
+      row[c] = *x;
+    }
+    if (run.rows == 0) run.first = row;
+    run.last = std::move(row);
+    ++run.rows;
+  }
+  if (line_no == 0) throw InputError(run.log_path, 0, "", "empty file, expected a header row");
+  if (run.rows == 0) throw InputError(run.log_path, 0, "", "no data rows after the header");
+}
+
+Run read_run(const std::string& dir) {
+  Run run;
+  run.dir = dir;
+  std::error_code ec;
+  if (!fs::is_directory(run.dir, ec)) {
+    throw InputError(dir, 0, "",
+                     fs::exists(run.dir, ec) ? "not a directory (expected a run directory)"
+                                             : "no such run directory");
+  }
+  run.log_path = (run.dir / "log.csv").string();
+  run.summary_path = (run.dir / "summary.json").string();
+  for (const std::string* p : {&run.log_path, &run.summary_path}) {
+    if (!fs::is_regular_file(*p, ec)) {
+      throw InputError(*p, 0, "", "missing (a run directory written by `uvms run` has it)");
+    }
+  }
+  read_log(run);
+  try {
+    run.summary = json::parse(read_text(run.summary_path));
+  } catch (const json::parse_error& e) {
+    throw InputError(run.summary_path, 0, "", std::string("not valid JSON: ") + e.what());
+  }
+  if (!run.summary.is_object()) {
+    throw InputError(run.summary_path, 0, "", "not a JSON object (written by `uvms run`?)");
+  }
+  if (!run.summary.contains("bands") || !run.summary["bands"].is_object()) {
+    throw InputError(run.summary_path, 0, "bands", "missing");
+  }
+  return run;
+}
+
+// the string at key `key` of `j`, or `fallback`
+std::string string_at(const json& j, const char* key, const std::string& fallback = "") {
+  return j.is_object() && j.contains(key) && j[key].is_string() ? j[key].get<std::string>()
+                                                                : fallback;
+}
+
+// the run's model: a built-in name; a file relative to the scenario file (or to the current
+// directory when an override gave it, as `uvms run` resolves it); otherwise the built-in robot,
+// with a warning
+Model load_run_model(const Run& run, std::string& model_name) {
+  const json& settings = run.summary.value("settings", json());
+  const std::string ref = string_at(settings, "model");
+  const std::string source = string_at(settings, "source");
+  if (ref.empty()) {
+    model_name = "paper_uvms";
+    return default_model();
+  }
+  const std::vector<std::string> builtins = builtin_model_names();
+  fs::path path = ref;
+  if (std::find(builtins.begin(), builtins.end(), ref) == builtins.end() && path.is_relative()) {
+    bool from_override = false;
+    if (settings.contains("overrides") && settings["overrides"].is_array()) {
+      for (const json& o : settings["overrides"]) {
+        std::string s = o.is_string() ? o.get<std::string>() : "";
+        s.erase(std::remove(s.begin(), s.end(), ' '), s.end());
+        from_override = from_override || s.rfind("model=", 0) == 0;
+      }
+    }
+    if (!from_override && !source.empty() && !source.starts_with("<")) {
+      path = fs::path(source).parent_path() / path;
+    }
+  }
+  try {
+    model_name = ref;
+    return load_model(path.string());
+  } catch (const InputError& e) {
+    std::cerr << "uvms plot: warning: " << run.summary_path << ": cannot load the run's model "
+              << "(" << e.what() << "); drawing the built-in paper_uvms\n";
+    model_name = "paper_uvms";
+    return default_model();
+  }
+}
+
+// the last component of a directory path, also when it ends in '/' or is "."
+std::string dir_name(const fs::path& dir) {
+  fs::path p = fs::absolute(dir).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  return p.filename().string();
+}
+
+// the column index of `name` in the header, or -1
+int find_column(const std::vector<std::string>& header, const std::string& name) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+}
+
+// what the script needs of one run: labels, bands, the columns per arm, the geometry
+json describe_run(const Run& run) {
+  std::string model_name;
+  const Model model = load_run_model(run, model_name);
+
+  // the columns `uvms run` writes for this model; the joint command unit from the header
+  const RunLog rate(model, JointCommandUnit::kRate, 0.0, 1.0);
+  const RunLog torque(model, JointCommandUnit::kTorque, 0.0, 1.0);
+  const RunLog::Layout& l = rate.layout();
+  const bool torque_mode = model.njoints() > 0 &&
+                           find_column(run.header, rate.names()[l.cmd]) < 0 &&
+                           find_column(run.header, torque.names()[l.cmd]) >= 0;
+  const RunLog& names = torque_mode ? torque : rate;
+  auto require = [&](int first, int count) {
+    std::vector<int> out;
+    for (int i = 0; i < count; ++i) {
+      const std::string& name = names.names()[first + i];
+      const int c = find_column(run.header, name);
+      if (c < 0) {
+        throw InputError(run.log_path, 1, "",
+                         "missing column '" + name + "' (the columns `uvms run` writes for model " +
+                             model_name + "; docs/scenario_format.md)");
+      }
+      out.push_back(c);
+    }
+    return out;
+  };
+  require(l.t, 1);
+  require(l.thrust, 6);
+  require(l.base_err, 6);
+  const std::vector<int> base = require(l.base, 6);
+  const std::vector<int> q = require(l.q, model.njoints());
+  require(l.cmd, model.njoints());
+  for (int a = 0; a < model.narms(); ++a) {
+    require(l.tip_des[a], 3);
+    require(l.tip[a], 3);
+    require(l.tip_err[a], 3);
+  }
+
+  // labels: "case1 · rac", "(torque)" in torque mode, then the other overrides
+  const json& settings = run.summary.value("settings", json());
+  const json controller = settings.is_object() ? settings.value("controller", json()) : json();
+  const std::string type = string_at(controller, "type");
+  const std::string joint_mode =
+      controller.is_object() ? string_at(controller.value("rac", json()), "joint_mode") : "";
+  std::string label = string_at(settings, "scenario");
+  if (label.empty()) label = dir_name(run.dir);
+  if (!type.empty()) label += " · " + type;
+  if (joint_mode == "torque") label += " (torque)";
+  std::vector<std::string> extra;
+  if (settings.is_object() && settings.contains("overrides") && settings["overrides"].is_array()) {
+    for (const json& o : settings["overrides"]) {
+      if (!o.is_string()) continue;
+      std::string s = o.get<std::string>();
+      std::string compact = s;
+      compact.erase(std::remove(compact.begin(), compact.end(), ' '), compact.end());
+      const bool in_label = compact.rfind("controller.type=", 0) == 0 ||
+                            compact.rfind("controller.rac.joint_mode=", 0) == 0;
+      if (!in_label) extra.push_back(s);
+    }
+  }
+  std::string with_overrides = label;
+  for (const std::string& o : extra) with_overrides += " · " + o;
+  const std::string controller_name = type == "rac"         ? "resolved acceleration control"
+                                      : type == "kinematic" ? "kinematic baseline"
+                                                            : type;
+
+  json arms = json::array();
+  for (int a = 0; a < model.narms(); ++a) {
+    const Arm& arm = model.arms[a];
+    json joints = json::array(), cmd = json::array();
+    for (int j = arm.first_joint; j < arm.first_joint + arm.njoints; ++j) {
+      joints.push_back(model.joints[j].name);
+      cmd.push_back(names.names()[l.cmd + j]);
+    }
+    arms.push_back({{"name", arm.name},
+                    {"tag", rate.arm_tag(a)},
+                    {"joints", joints},
+                    {"cmd_columns", cmd},
+                    {"tip_des_columns", json::array()},
+                    {"tip_columns", json::array()},
+                    {"tip_err_columns", json::array()}});
+    for (int i = 0; i < 3; ++i) {
+      arms.back()["tip_des_columns"].push_back(names.names()[l.tip_des[a] + i]);
+      arms.back()["tip_columns"].push_back(names.names()[l.tip[a] + i]);
+      arms.back()["tip_err_columns"].push_back(names.names()[l.tip_err[a] + i]);
+    }
+  }
+
+  // the robot in Σ_I at the first and the last tick: vehicle box corners, every link's cylinder
+  // from its joint point to its end, the end-tips
+  Data data(model);
+  State state(model);
+  const Vec3 half = 0.5 * model.bodies[0].box;
+  json frames = json::array();
+  for (const std::vector<double>* row : {&run.first, &run.last}) {
+    const std::vector<double>& v = *row;
+    state.r0 = Vec3(v[base[0]], v[base[1]], v[base[2]]);
+    state.q0 = Eigen::Quaterniond(rpy_to_matrix(Vec3(v[base[3]], v[base[4]], v[base[5]])));
+    for (int j = 0; j < model.njoints(); ++j) state.phi[j] = v[q[j]];
+    forward_kinematics(model, data, state);
+    json corners = json::array();
+    for (int k = 0; k < 8; ++k) {
+      const Vec3 c((k & 1) ? half.x() : -half.x(), (k & 2) ? half.y() : -half.y(),
+                   (k & 4) ? half.z() : -half.z());
+      corners.push_back(json_vector(Vec3(data.bodies[0].p + data.bodies[0].R * c)));
+    }
+    json links = json::array();
+    for (int b = 1; b < model.nbodies(); ++b) {
+      const BodyData& d = data.bodies[b];
+      links.push_back({{"name", model.bodies[b].name},
+                       {"arm", model.bodies[b].arm},
+                       {"start", json_vector(d.p)},
+                       {"end", json_vector(Vec3(d.p + d.R * model.bodies[b].tip))}});
+    }
+    json tips = json::array();
+    for (int a = 0; a < model.narms(); ++a) tips.push_back(json_vector(data.tip_position[a]));
+    frames.push_back({{"t_s", v[find_column(run.header, "t_s")]},
+                      {"base_position", json_vector(state.r0)},
+                      {"box_corners", corners},
+                      {"links", links},
+                      {"tips", tips}});
+  }
+
+  return {{"dir", run.dir.string()},
+          {"log", run.log_path},
+          {"summary", run.summary_path},
+          {"rows", run.rows},
+          {"model", model_name},
+          {"scenario", string_at(settings, "scenario")},
+          {"label", with_overrides},
+          {"title", with_overrides + (controller_name.empty() ? "" : " — " + controller_name)},
+          {"cmd_unit", torque_mode ? "N m" : "rad/s"},
+          {"bands", run.summary["bands"]},
+          {"arms", arms},
+          {"geometry", {{"box_edges_m", json_vector(model.bodies[0].box)}, {"frames", frames}}}};
+}
+
+// runs argv (argv[0] looked up on PATH if it has no '/'); stdout and stderr go to /dev/null when
+// `quiet`; returns the exit code, or -1 if it could not be started or did not exit normally
+int run_process(const std::vector<std::string>& args, bool quiet) {
+  std::vector<char*> argv;
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (quiet) {
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  }
+  pid_t pid = 0;
+  const int err = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (err != 0) return -1;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// the first of $UVMS_PYTHON, /usr/bin/python3, python3 (PATH) that imports matplotlib
+std::string find_python() {
+  std::vector<std::string> candidates;
+  if (const char* env = std::getenv("UVMS_PYTHON"); env && *env) candidates.emplace_back(env);
+  candidates.emplace_back("/usr/bin/python3");
+  candidates.emplace_back("python3");
+  std::string tried;
+  for (const std::string& python : candidates) {
+    if (run_process({python, "-c", "import matplotlib"}, true) == 0) return python;
+    tried += (tried.empty() ? "" : ", ") + python;
+  }
+  throw std::runtime_error(std::string(kNoMatplotlib) + "; tried " + tried);
+}
+
+// the plot script: $UVMS_PLOT_SCRIPT, then next to the installed tool, then in the source tree
+// that holds the build directory
+std::string find_script() {
+  std::vector<fs::path> candidates;
+  if (const char* env = std::getenv("UVMS_PLOT_SCRIPT"); env && *env) candidates.emplace_back(env);
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    candidates.push_back(exe.parent_path() / ".." / "share" / "uvms" / "uvms_plot.py");
+    candidates.push_back(exe.parent_path() / ".." / "scripts" / "uvms_plot.py");
+  }
+  std::string tried;
+  for (const fs::path& p : candidates) {
+    if (fs::is_regular_file(p, ec)) return fs::weakly_canonical(p, ec).string();
+    tried += (tried.empty() ? "" : ", ") + p.lexically_normal().string();
+  }
+  throw std::runtime_error("cannot find the plot script uvms_plot.py; tried " + tried +
+                           " (set UVMS_PLOT_SCRIPT to its path)");
+}
+
+// a temporary file removed when it goes out of scope
+class TempFile {
+ public:
+  explicit TempFile(const std::string& text) {
+    std::string pattern = (fs::temp_directory_path() / "uvms_plot_XXXXXX.json").string();
+    const int fd = mkstemps(pattern.data(), 5);
+    if (fd < 0) throw std::runtime_error("cannot create a temporary file: " + pattern);
+    close(fd);
+    path_ = pattern;
+    std::ofstream out(path_, std::ios::binary);
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + path_);
+  }
+  ~TempFile() {
+    std::error_code ec;
+    fs::remove(path_, ec);
+  }
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+void plot(const PlotOptions& opt) {
+  // every input is checked before anything runs
+  std::vector<Run> runs;
+  for (const std::string& dir : opt.dirs) runs.push_back(read_run(dir));
+  if (runs.size() > 1 && opt.out.empty()) {
+    throw InputError("--out", 0, "",
+                     "comparing " + std::to_string(runs.size()) +
+                         " runs needs --out OUTDIR for the comparison figures");
+  }
+  json job = {{"format", opt.format}, {"runs", json::array()}};
+  for (const Run& run : runs) job["runs"].push_back(describe_run(run));
+
+  const std::string script = find_script();
+  const std::string python = find_python();
+  const std::string out = opt.out.empty() ? opt.dirs.front() : opt.out;
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw std::runtime_error("cannot create " + out + ": " + ec.message());
+
+  const TempFile geometry(job.dump(1));
+  std::vector<std::string> args = {python, script,     "--geometry", geometry.path(), "--out",
+                                   out,    "--format", opt.format,   "--prefix",      opt.prefix};
+  for (const std::string& dir : opt.dirs) args.push_back(dir);
+  const int code = run_process(args, false);
+  if (code != 0) {
+    throw std::runtime_error(
+        "the plot script failed (" +
+        (code < 0 ? std::string("did not run") : "exit " + std::to_string(code)) + "): " + python +
+        " " + script);
+  }
+}
+
+}  // namespace
+
+void add_plot(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "plot", "Figures like the paper's (Figs. 5-9) from run directories; several: comparisons");
+  auto opt = std::make_shared<PlotOptions>();
+  cmd->add_option("DIR", opt->dirs, "Run directories written by `uvms run` (log.csv, summary.json)")
+      ->required();
+  cmd->add_option("--format", opt->format, "Image format")
+      ->check(CLI::IsMember({"png", "pdf", "svg"}))
+      ->capture_default_str();
+  cmd->add_option("--out", opt->out,
+                  "Output directory (default with one DIR: DIR; required with several)");
+  cmd->add_option("--prefix", opt->prefix, "Prefix of the figure file names (e.g. case1_rac_)");
+  cmd->callback([opt]() { plot(*opt); });
+}
+
+}  // namespace uvms::app

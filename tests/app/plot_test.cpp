@@ -1,0 +1,474 @@
+// `uvms plot` (design §8), run as a program on short runs of case 1: the figures of one run and
+// the comparison of two are valid PNGs of the documented pixel sizes with something drawn in
+// them; the geometry handed to the script is the robot's forward kinematics at the first and the
+// last tick; a bad run directory, log.csv or summary.json, a missing plot script and a Python
+// without matplotlib each give one clear message and a non-zero exit. The tests need matplotlib
+// (scripts/install-deps.sh installs it): without it they fail with the tool's message.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace uvms {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr int kExitFailure = 1;
+constexpr int kExitBadInput = 2;
+// a blank 1200 × 800 PNG is about 6 kB, one with four empty axes about 18 kB; the figures of a
+// 3 s run are above 90 kB
+constexpr std::uintmax_t kMinFigureBytes = 40000;
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+struct PngInfo {
+  bool valid = false;  // PNG signature and an IHDR chunk first
+  std::uint32_t width = 0, height = 0;
+};
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void write_file(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  ASSERT_TRUE(out.good()) << path;
+}
+
+PngInfo png_info(const fs::path& path) {
+  const std::string b = read_file(path);
+  PngInfo info;
+  static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (b.size() < 24) return info;
+  for (int i = 0; i < 8; ++i) {
+    if (static_cast<unsigned char>(b[i]) != kSignature[i]) return info;
+  }
+  if (b.compare(12, 4, "IHDR") != 0) return info;
+  auto be32 = [&](int at) {
+    std::uint32_t v = 0;
+    for (int i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(b[at + i]);
+    return v;
+  };
+  info.valid = true;
+  info.width = be32(16);
+  info.height = be32(20);
+  return info;
+}
+
+// `ENV uvms ARGS` with stdout and stderr captured in `dir`
+RunResult run_uvms(const fs::path& dir, const std::string& args, const std::string& env = "",
+                   const std::string& exe = "") {
+  RunResult r;
+#ifdef UVMS_APP_PATH
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string command = env + " " + shell_quote(exe.empty() ? UVMS_APP_PATH : exe) + " " +
+                              args + " > " + shell_quote(out.string()) + " 2> " +
+                              shell_quote(err.string());
+  const int status = std::system(command.c_str());
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_file(out);
+  r.err = read_file(err);
+#else
+  (void)dir, (void)args, (void)env, (void)exe;
+#endif
+  return r;
+}
+
+// two short runs of case 1, RAC and the kinematic baseline, shared by the tests
+class Plot : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+#ifdef UVMS_APP_PATH
+    std::string pattern = (fs::temp_directory_path() / "uvms_plot_test_XXXXXX").string();
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    suite_dir_ = new fs::path(pattern);
+    for (const auto& [name, set] : {std::pair<std::string, std::string>{"rac", ""},
+                                    { "kinematic",
+                                      "controller.type=kinematic" }}) {
+      const std::string args = "run case1 --quiet --set duration=3 --out " +
+                               shell_quote((*suite_dir_ / name).string()) +
+                               (set.empty() ? "" : " --set " + set);
+      const RunResult r = run_uvms(*suite_dir_, args);
+      ASSERT_EQ(r.exit_code, 0) << "uvms " << args << "\n" << r.err;
+    }
+#endif
+  }
+
+  static void TearDownTestSuite() {
+    if (suite_dir_ == nullptr) return;
+    std::error_code ec;
+    fs::remove_all(*suite_dir_, ec);
+    delete suite_dir_;
+    suite_dir_ = nullptr;
+  }
+
+  void SetUp() override {
+#ifndef UVMS_APP_PATH
+    GTEST_SKIP() << "the uvms tool is not built (UVMS_BUILD_APP=OFF)";
+#else
+    ASSERT_NE(suite_dir_, nullptr);
+    std::string pattern = (fs::temp_directory_path() / "uvms_plot_case_XXXXXX").string();
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    dir_ = pattern;
+#endif
+  }
+
+  void TearDown() override {
+    std::error_code ec;
+    if (!dir_.empty()) fs::remove_all(dir_, ec);
+  }
+
+  RunResult run(const std::string& args, const std::string& env = "") {
+    return run_uvms(dir_, args, env);
+  }
+
+  // a copy of a run directory in this test's directory, to spoil
+  fs::path copy_run(const std::string& name) {
+    const fs::path to = dir_ / ("copy_" + name);
+    fs::copy(*suite_dir_ / name, to, fs::copy_options::recursive);
+    return to;
+  }
+
+  std::string path_of(const std::string& name) const { return (dir_ / name).string(); }
+
+  static std::string run_dir(const std::string& name) {
+    return shell_quote((*suite_dir_ / name).string());
+  }
+
+  static fs::path* suite_dir_;
+  fs::path dir_;
+};
+
+fs::path* Plot::suite_dir_ = nullptr;
+
+void expect_figure(const fs::path& path, std::uint32_t width, std::uint32_t height) {
+  ASSERT_TRUE(fs::is_regular_file(path)) << path;
+  const PngInfo png = png_info(path);
+  EXPECT_TRUE(png.valid) << path << " is not a PNG";
+  EXPECT_EQ(png.width, width) << path;
+  EXPECT_EQ(png.height, height) << path;
+  EXPECT_GT(fs::file_size(path), kMinFigureBytes) << path << " looks empty";
+}
+
+// a failure as bad input: one message on stderr naming `what`, nothing on stdout
+void expect_bad_input(const RunResult& r, const std::vector<std::string>& what) {
+  EXPECT_EQ(r.exit_code, kExitBadInput) << r.err;
+  EXPECT_EQ(r.err.rfind("uvms: error: ", 0), 0u) << r.err;
+  for (const std::string& w : what) EXPECT_NE(r.err.find(w), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST_F(Plot, OneRunGivesThePapersFiguresInItsDirectory) {
+  const fs::path run_copy = copy_run("rac");
+  const RunResult r = run("plot " + shell_quote(run_copy.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_figure(run_copy / "vehicle.png", 1200, 800);
+  expect_figure(run_copy / "arms.png", 1200, 1200);
+  expect_figure(run_copy / "robot3d.png", 1200, 600);
+  EXPECT_NE(r.out.find("vehicle.png"), std::string::npos) << r.out;
+}
+
+TEST_F(Plot, OutPrefixAndFormat) {
+  const fs::path out = dir_ / "figures" / "nested";
+  RunResult r = run("plot " + run_dir("rac") + " --out " + shell_quote(out.string()) +
+                    " --prefix case1_rac_");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_figure(out / "case1_rac_vehicle.png", 1200, 800);
+  expect_figure(out / "case1_rac_arms.png", 1200, 1200);
+  expect_figure(out / "case1_rac_robot3d.png", 1200, 600);
+  EXPECT_FALSE(fs::exists(*suite_dir_ / "rac" / "vehicle.png"));  // the run directory is untouched
+
+  r = run("plot " + run_dir("rac") + " --format svg --out " + shell_quote(out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* name : {"vehicle.svg", "arms.svg", "robot3d.svg"}) {
+    const std::string text = read_file(out / name);
+    EXPECT_NE(text.find("<svg"), std::string::npos) << name;
+  }
+
+  r = run("plot " + run_dir("rac") + " --format gif --out " + shell_quote(out.string()));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("gif"), std::string::npos) << r.err;
+}
+
+TEST_F(Plot, SeveralRunsGiveComparisonFigures) {
+  const fs::path out = dir_ / "cmp";
+  const RunResult r = run("plot " + run_dir("rac") + " " + run_dir("kinematic") + " --out " +
+                          shell_quote(out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_figure(out / "comparison_tips.png", 1200, 900);
+  expect_figure(out / "comparison_base.png", 1200, 900);
+  EXPECT_FALSE(fs::exists(out / "vehicle.png"));
+
+  // with no --out there is no place for them
+  expect_bad_input(run("plot " + run_dir("rac") + " " + run_dir("kinematic")), {"--out"});
+}
+
+// the geometry and labels handed to the script, caught by a stand-in script
+TEST_F(Plot, TheScriptGetsTheRobotsForwardKinematicsAndTheRunsLabels) {
+  const fs::path stub = dir_ / "stub.py";
+  write_file(stub,
+             "import shutil, sys\n"
+             "a = sys.argv[1:]\n"
+             "shutil.copy(a[a.index('--geometry') + 1], a[a.index('--out') + 1] + '/job.json')\n"
+             "open(a[a.index('--out') + 1] + '/argv.txt', 'w').write('\\n'.join(a))\n");
+  const fs::path out = dir_ / "stub_out";
+  const RunResult r = run("plot " + run_dir("rac") + " " + run_dir("kinematic") + " --out " +
+                              shell_quote(out.string()) + " --format pdf --prefix p_",
+                          "UVMS_PLOT_SCRIPT=" + shell_quote(stub.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string argv = read_file(out / "argv.txt");
+  for (const char* a : {"--format\npdf", "--prefix\np_", "/rac\n"}) {
+    EXPECT_NE(argv.find(a), std::string::npos) << a << " in\n" << argv;
+  }
+  const json job = json::parse(read_file(out / "job.json"));
+  ASSERT_EQ(job["runs"].size(), 2u);
+  EXPECT_EQ(job["runs"][0]["label"], "case1 · rac · duration=3");
+  EXPECT_EQ(job["runs"][1]["label"], "case1 · kinematic · duration=3");
+  EXPECT_EQ(job["runs"][0]["cmd_unit"], "rad/s");
+  EXPECT_DOUBLE_EQ(job["runs"][0]["bands"]["tip_position"].get<double>(), 0.03);
+
+  // the log's first and last rows
+  const std::string log = read_file(*suite_dir_ / "rac" / "log.csv");
+  std::vector<std::string> lines;
+  std::istringstream in(log);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  auto cells = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::stringstream s(line);
+    for (std::string c; std::getline(s, c, ',');) out.push_back(c);
+    return out;
+  };
+  const std::vector<std::string> header = cells(lines.front());
+  auto value = [&](const std::string& line, const std::string& column) {
+    const auto it = std::find(header.begin(), header.end(), column);
+    EXPECT_NE(it, header.end()) << column;
+    return std::strtod(cells(line)[it - header.begin()].c_str(), nullptr);
+  };
+
+  const json& run0 = job["runs"][0];
+  const json& arms = run0["arms"];
+  ASSERT_EQ(arms.size(), 2u);
+  EXPECT_EQ(arms[0]["name"], "right");
+  EXPECT_EQ(arms[1]["cmd_columns"][2], "cmd_left_3_rad_s");
+  const json& frames = run0["geometry"]["frames"];
+  ASSERT_EQ(frames.size(), 2u);
+  for (int f = 0; f < 2; ++f) {
+    const std::string& row = f == 0 ? lines[1] : lines.back();
+    const json& frame = frames[f];
+    EXPECT_DOUBLE_EQ(frame["t_s"].get<double>(), value(row, "t_s"));
+    // forward kinematics of the logged angles and pose gives the logged end-tips
+    for (int a = 0; a < 2; ++a) {
+      for (int i = 0; i < 3; ++i) {
+        const std::string column = arms[a]["tip_columns"][i];
+        EXPECT_NEAR(frame["tips"][a][i].get<double>(), value(row, column), 1e-12) << column;
+      }
+    }
+    // the box's centre is the vehicle's logged position, its diagonals the box's edge lengths
+    const json& corners = frame["box_corners"];
+    ASSERT_EQ(corners.size(), 8u);
+    double diagonal = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double centre = 0.5 * (corners[0][i].get<double>() + corners[7][i].get<double>());
+      EXPECT_NEAR(centre, value(row, std::string("base_") + "xyz"[i] + "_m"), 1e-12);
+      const double d = corners[7][i].get<double>() - corners[0][i].get<double>();
+      diagonal += d * d;
+    }
+    double edges = 0.0;
+    for (const json& e : run0["geometry"]["box_edges_m"])
+      edges += e.get<double>() * e.get<double>();
+    EXPECT_NEAR(std::sqrt(diagonal), std::sqrt(edges), 1e-12);
+    // each arm's links chain from joint to joint and end at its end-tip
+    const json& links = frame["links"];
+    ASSERT_EQ(links.size(), 6u);
+    for (int k = 0; k < 6; ++k) {
+      const bool last = k % 3 == 2;
+      for (int i = 0; i < 3; ++i) {
+        const double end = links[k]["end"][i].get<double>();
+        const double next =
+            last ? frame["tips"][k / 3][i].get<double>() : links[k + 1]["start"][i].get<double>();
+        EXPECT_NEAR(end, next, 1e-12) << "link " << k;
+      }
+    }
+  }
+  // the geometry file was temporary
+  const std::string geometry_flag = "--geometry\n";
+  const std::size_t at = argv.find(geometry_flag) + geometry_flag.size();
+  EXPECT_FALSE(fs::exists(argv.substr(at, argv.find('\n', at) - at)));
+}
+
+// the run's model file, relative to its scenario file as `uvms run` takes it; the built-in robot
+// with a warning when it is gone
+TEST_F(Plot, TheRunsModelIsTheOneItRanWith) {
+#ifdef UVMS_SOURCE_DIR
+  fs::copy_file(fs::path(UVMS_SOURCE_DIR) / "models" / "paper_uvms.yaml", dir_ / "robot.yaml");
+  std::string scenario = read_file(fs::path(UVMS_SOURCE_DIR) / "scenarios" / "case1.yaml");
+  const std::size_t at = scenario.find("model: paper_uvms");
+  ASSERT_NE(at, std::string::npos);
+  scenario.replace(at, std::string("model: paper_uvms").size(), "model: robot.yaml");
+  write_file(dir_ / "my_case.yaml", scenario);
+  const fs::path run_out = dir_ / "my_run";
+  RunResult r = run_uvms(fs::temp_directory_path(),
+                         "run " + shell_quote((dir_ / "my_case.yaml").string()) +
+                             " --quiet --set duration=1 --out " + shell_quote(run_out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+
+  const fs::path stub = dir_ / "stub.py";
+  write_file(stub,
+             "import shutil, sys\n"
+             "a = sys.argv[1:]\n"
+             "shutil.copy(a[a.index('--geometry') + 1], a[a.index('--out') + 1] + '/job.json')\n");
+  const std::string plot =
+      "plot " + shell_quote(run_out.string()) + " --out " + shell_quote(path_of("o"));
+  const std::string env = "UVMS_PLOT_SCRIPT=" + shell_quote(stub.string());
+  r = run(plot, env);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+  EXPECT_EQ(json::parse(read_file(dir_ / "o" / "job.json"))["runs"][0]["model"], "robot.yaml");
+
+  fs::remove(dir_ / "robot.yaml");
+  r = run(plot, env);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("robot.yaml"), std::string::npos) << r.err;
+  EXPECT_EQ(json::parse(read_file(dir_ / "o" / "job.json"))["runs"][0]["model"], "paper_uvms");
+#endif
+}
+
+TEST_F(Plot, AMissingRunDirectoryOrLogIsAClearError) {
+  const std::string missing = (dir_ / "no_such_run").string();
+  expect_bad_input(run("plot " + shell_quote(missing)), {missing, "no such run directory"});
+
+  const fs::path no_log = copy_run("rac");
+  fs::remove(no_log / "log.csv");
+  expect_bad_input(run("plot " + shell_quote(no_log.string())),
+                   {(no_log / "log.csv").string(), "missing"});
+
+  const fs::path no_summary = copy_run("kinematic");
+  fs::remove(no_summary / "summary.json");
+  expect_bad_input(run("plot " + shell_quote(no_summary.string())),
+                   {(no_summary / "summary.json").string(), "missing"});
+}
+
+TEST_F(Plot, AMalformedLogIsAClearErrorNamingTheFile) {
+  const fs::path bad = copy_run("rac");
+  const fs::path log = bad / "log.csv";
+  const std::string good = read_file(log);
+  const std::string header = good.substr(0, good.find('\n'));
+  const std::string quoted = shell_quote(bad.string());
+
+  // garbage text
+  write_file(log, "hello world\nthis is not a log\n");
+  expect_bad_input(run("plot " + quoted), {log.string() + ":1:", "not a log", "t_s"});
+
+  // an empty file, a header alone
+  write_file(log, "");
+  expect_bad_input(run("plot " + quoted), {log.string(), "empty"});
+  write_file(log, header + "\n");
+  expect_bad_input(run("plot " + quoted), {log.string(), "no data rows"});
+
+  // a missing column: base_err_y_m left out of the header and of every row
+  {
+    std::istringstream in(good);
+    std::string out, line;
+    while (std::getline(in, line)) {
+      std::vector<std::string> cells;
+      std::stringstream s(line);
+      for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
+      cells.erase(cells.begin() + 8);  // t, 6 thrust, base_err_x, base_err_y
+      for (std::size_t c = 0; c < cells.size(); ++c) out += (c ? "," : "") + cells[c];
+      out += '\n';
+    }
+    ASSERT_EQ(out.find("base_err_y_m"), std::string::npos);
+    write_file(log, out);
+    expect_bad_input(run("plot " + quoted),
+                     {log.string() + ":1:", "missing column 'base_err_y_m'"});
+  }
+
+  // a non-numeric cell on the fourth line (the third data row), second column
+  {
+    std::string text = good;
+    std::size_t at = 0;
+    for (int n = 0; n < 3; ++n) at = text.find('\n', at) + 1;
+    const std::size_t comma = text.find(',', at);
+    text.replace(comma + 1, text.find(',', comma + 1) - comma - 1, "1.5x");
+    write_file(log, text);
+    expect_bad_input(run("plot " + quoted),
+                     {log.string() + ":4:", "thrust_fx_N", "'1.5x'", "not a number"});
+  }
+
+  // a short row
+  {
+    std::string text = good;
+    const std::size_t end = text.find('\n', text.find('\n') + 1);
+    text.erase(text.rfind(',', end), end - text.rfind(',', end));
+    write_file(log, text);
+    expect_bad_input(run("plot " + quoted), {log.string() + ":2:", "cells"});
+  }
+
+  // a summary that is not JSON
+  write_file(log, good);
+  write_file(bad / "summary.json", "{not json");
+  expect_bad_input(run("plot " + quoted), {(bad / "summary.json").string(), "not valid JSON"});
+}
+
+// the interpreter must import matplotlib; here every candidate's import is made to fail
+TEST_F(Plot, WithoutMatplotlibTheMessageSaysWhatToInstall) {
+  const fs::path fake = dir_ / "fake_site";
+  fs::create_directories(fake);
+  write_file(fake / "matplotlib.py", "raise ImportError('hidden by uvms plot_test')\n");
+  const RunResult r = run("plot " + run_dir("rac") + " --out " + shell_quote(path_of("o")),
+                          "env -u UVMS_PYTHON PYTHONPATH=" + shell_quote(fake.string()));
+  EXPECT_EQ(r.exit_code, kExitFailure) << r.err;
+  EXPECT_NE(r.err.find("uvms plot needs matplotlib: apt-get install python3-matplotlib "
+                       "(Debian's /usr/bin/python3 has Debian's packages)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("/usr/bin/python3"), std::string::npos) << r.err;
+}
+
+// a tool far from any source tree or installation says where it looked for the script
+TEST_F(Plot, AMissingScriptNamesThePathsTried) {
+#ifdef UVMS_APP_PATH
+  const fs::path bin = dir_ / "lonely" / "bin";
+  fs::create_directories(bin);
+  fs::copy_file(UVMS_APP_PATH, bin / "uvms");
+  fs::permissions(bin / "uvms", fs::perms::owner_all, fs::perm_options::add);
+  const RunResult r =
+      run_uvms(dir_, "plot " + run_dir("rac") + " --out " + shell_quote(path_of("o")),
+               "env -u UVMS_PLOT_SCRIPT", (bin / "uvms").string());
+  EXPECT_EQ(r.exit_code, kExitFailure) << r.err;
+  EXPECT_NE(r.err.find("cannot find the plot script"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find((dir_ / "lonely" / "share" / "uvms" / "uvms_plot.py").string()),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("UVMS_PLOT_SCRIPT"), std::string::npos) << r.err;
+#endif
+}
+
+}  // namespace
+}  // namespace uvms
