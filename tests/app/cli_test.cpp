@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "app/app_files.hpp"
 #include "test_util.hpp"
 
 namespace uvms {
@@ -37,24 +38,9 @@ struct RunResult {
   std::string out, err;
 };
 
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-void write_file(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  ASSERT_TRUE(out.good()) << path;
-}
+using test::read_file;
+using test::shell_quote;
+using test::write_file;
 
 Eigen::VectorXd to_vector(const json& j) {
   Eigen::VectorXd v(j.size());

@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "app/app_files.hpp"
+
 namespace uvms {
 namespace {
 
@@ -41,24 +43,9 @@ struct PngInfo {
   std::uint32_t width = 0, height = 0;
 };
 
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-void write_file(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  ASSERT_TRUE(out.good()) << path;
-}
+using test::read_file;
+using test::shell_quote;
+using test::write_file;
 
 PngInfo png_info(const fs::path& path) {
   const std::string b = read_file(path);
