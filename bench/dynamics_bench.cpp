@@ -2,7 +2,9 @@
 // Run: build/bench/uvms_bench (see bench/README.md).
 #include <benchmark/benchmark.h>
 
+#include <fstream>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "uvms/dynamics/forward_dynamics.hpp"
@@ -197,7 +199,17 @@ BENCHMARK(BM_StageCholeskySolve);
 
 }  // namespace
 
+// the CPU's model name (Linux), for the context printed with the numbers
+std::string cpu_model() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  for (std::string line; std::getline(cpuinfo, line);) {
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  }
+  return "unknown";
+}
+
 int main(int argc, char** argv) {
+  benchmark::AddCustomContext("cpu", cpu_model());
   benchmark::AddCustomContext("compiler", __VERSION__);
 #ifdef NDEBUG
   benchmark::AddCustomContext("build", "optimized (NDEBUG)");

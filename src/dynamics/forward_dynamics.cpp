@@ -3,6 +3,7 @@
 
 #include <limits>
 
+#include "../kinematics/poses_and_velocities.hpp"
 #include "uvms/dynamics/inverse_dynamics.hpp"
 #include "uvms/dynamics/mass_matrix.hpp"
 #include "uvms/hydrodynamics/external_forces.hpp"
@@ -14,8 +15,7 @@ namespace uvms {
 
 const Eigen::VectorXd& forward_dynamics(const Model& model, Data& data, const State& state,
                                         const Eigen::Ref<const Eigen::VectorXd>& u) {
-  forward_kinematics(model, data, state);
-  forward_velocities(model, data, state);
+  detail::poses_and_velocities(model, data, state);
   body_inertias(model, data);
   external_forces(model, data);
   // bias N ζ + f_D: inverse dynamics at zero acceleration

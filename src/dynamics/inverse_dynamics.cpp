@@ -3,6 +3,8 @@
 
 #include <cassert>
 
+#include "../kinematics/poses_and_velocities.hpp"
+#include "../math/lazy_cross.hpp"
 #include "uvms/hydrodynamics/external_forces.hpp"
 #include "uvms/kinematics/kinematics.hpp"
 #include "uvms/momentum/momentum.hpp"
@@ -10,15 +12,58 @@
 namespace uvms {
 namespace {
 
-// the wrench, about the inertial origin, that makes body bd move as it does (design §3):
+// The per-body steps, written and read in 3-vector halves throughout (a 6-vector stored in halves
+// and reloaded whole stalls the store-to-load forwarding); always inlined, as GCC would leave
+// them out of line and pass the 3-vectors back through memory.
+
+// the vehicle's accelerations from ζ̇'s first six entries [r̈_0; ω̇_0]
+template <class Derived>
+[[gnu::always_inline]] inline void base_acceleration(const Eigen::MatrixBase<Derived>& zeta_dot,
+                                                     BodyData& bd) {
+  const Vec3 c = bd.r - bd.p;
+  bd.omega_dot = zeta_dot.template segment<3>(3);
+  bd.a = zeta_dot.template head<3>() + bd.omega_dot.cross(c) + bd.omega.cross(bd.omega.cross(c));
+}
+
+// a link's accelerations from its parent's and its joint acceleration φ̈
+[[gnu::always_inline]] inline void link_acceleration(double qdd, const BodyData& parent,
+                                                     BodyData& bd) {
+  bd.omega_dot = parent.omega_dot + bd.qd * detail::lazy_cross(parent.omega, bd.k) + qdd * bd.k;
+  const Vec3 pp = bd.p - parent.r;  // joint point from the parent's CoM
+  const Vec3 a_p =
+      parent.a + parent.omega_dot.cross(pp) + parent.omega.cross(parent.omega.cross(pp));
+  const Vec3 c = bd.r - bd.p;
+  bd.a = a_p + bd.omega_dot.cross(c) + bd.omega.cross(bd.omega.cross(c));
+}
+
+// bd.f: the wrench, about the inertial origin, that makes the body move as it does, minus the
+// external forces if asked:
 // F = M_T r̈ + ω × (M_T ṙ) − M_T (ω × ṙ), N = I_T ω̇ + ω × (I_T ω) + ṙ × (M_T ṙ) (Munk moment)
-Vec6 body_wrench(const BodyData& bd) {
+[[gnu::always_inline]] inline void body_wrench(BodyData& bd, bool include_external) {
   const Vec3 h = bd.M_T * bd.v;
-  const Vec3 F = bd.M_T * bd.a + bd.omega.cross(h) - bd.M_T * bd.omega.cross(bd.v);
-  const Vec3 N = bd.I_T * bd.omega_dot + bd.omega.cross(bd.I_T * bd.omega) + bd.v.cross(h);
-  Vec6 w;
-  w << F, N + bd.r.cross(F);
-  return w;
+  Vec3 F = bd.M_T * (bd.a - bd.omega.cross(bd.v)) + bd.omega.cross(h);
+  Vec3 N = bd.I_T * bd.omega_dot + bd.omega.cross(bd.I_T * bd.omega) + bd.v.cross(h);
+  N += bd.r.cross(F);
+  if (include_external) {
+    F -= bd.f_ext.head<3>();
+    N -= bd.f_ext.tail<3>();
+  }
+  bd.f.head<3>() = F;
+  bd.f.tail<3>() = N;
+}
+
+// adds the subtree's wrench to its parent's and returns its joint's row of u, Sᵀ f
+[[gnu::always_inline]] inline double pass_to_parent(const BodyData& bd, BodyData& parent) {
+  parent.f.head<3>() += bd.f.head<3>();
+  parent.f.tail<3>() += bd.f.tail<3>();
+  return bd.S.head<3>().dot(bd.f.head<3>()) + bd.S.tail<3>().dot(bd.f.tail<3>());
+}
+
+// the vehicle's rows of u: force, and moment about r_0
+[[gnu::always_inline]] inline void base_rows(const BodyData& base, Eigen::VectorXd& tau) {
+  const Vec3 f = base.f.head<3>();
+  tau.head<3>() = f;
+  tau.segment<3>(3) = base.f.tail<3>() - base.p.cross(f);
 }
 
 }  // namespace
@@ -26,45 +71,26 @@ Vec6 body_wrench(const BodyData& bd) {
 void rnea_pass(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& zeta_dot,
                bool include_external) {
   assert(zeta_dot.size() == model.nv());
-  // forward pass: accelerations of the vehicle, then of each link from its parent
-  BodyData& base = data.bodies[0];
-  {
-    const Vec3 c = base.r - base.p;
-    base.omega_dot = zeta_dot.segment<3>(3);
-    base.a = zeta_dot.head<3>() + base.omega_dot.cross(c) + base.omega.cross(base.omega.cross(c));
-  }
+  // forward pass: accelerations of the vehicle, then of each link from its parent, and the
+  // wrench that makes each body move so
+  base_acceleration(zeta_dot, data.bodies[0]);
+  body_wrench(data.bodies[0], include_external);
   for (int j = 0; j < model.njoints(); ++j) {
     const int i = model.joints[j].body;
-    const BodyData& parent = data.bodies[model.bodies[i].parent];
-    BodyData& bd = data.bodies[i];
-    bd.omega_dot = parent.omega_dot + parent.omega.cross(bd.k) * bd.qd + bd.k * zeta_dot[6 + j];
-    const Vec3 pp = bd.p - parent.r;  // joint point from the parent's CoM
-    const Vec3 a_p =
-        parent.a + parent.omega_dot.cross(pp) + parent.omega.cross(parent.omega.cross(pp));
-    const Vec3 c = bd.r - bd.p;
-    bd.a = a_p + bd.omega_dot.cross(c) + bd.omega.cross(bd.omega.cross(c));
-  }
-  for (int i = 0; i < model.nbodies(); ++i) {
-    BodyData& bd = data.bodies[i];
-    bd.f = body_wrench(bd);
-    if (include_external) bd.f -= bd.f_ext;
+    link_acceleration(zeta_dot[6 + j], data.bodies[model.bodies[i].parent], data.bodies[i]);
+    body_wrench(data.bodies[i], include_external);
   }
   // backward pass: each subtree's wrench goes to its parent; project on the joint axes
   for (int j = model.njoints() - 1; j >= 0; --j) {
     const int i = model.joints[j].body;
-    BodyData& bd = data.bodies[i];
-    data.tau[6 + j] = bd.S.dot(bd.f);
-    data.bodies[model.bodies[i].parent].f += bd.f;
+    data.tau[6 + j] = pass_to_parent(data.bodies[i], data.bodies[model.bodies[i].parent]);
   }
-  // vehicle rows: force, and moment about r_0
-  data.tau.head<3>() = base.f.head<3>();
-  data.tau.segment<3>(3) = base.f.tail<3>() - base.p.cross(base.f.head<3>());
+  base_rows(data.bodies[0], data.tau);
 }
 
 const Eigen::VectorXd& inverse_dynamics(const Model& model, Data& data, const State& state,
                                         const Eigen::Ref<const Eigen::VectorXd>& zeta_dot) {
-  forward_kinematics(model, data, state);
-  forward_velocities(model, data, state);
+  detail::poses_and_velocities(model, data, state);
   body_inertias(model, data);
   external_forces(model, data);
   rnea_pass(model, data, zeta_dot);

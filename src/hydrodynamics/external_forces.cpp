@@ -1,47 +1,74 @@
 // Drag, gravity and buoyancy on every body (eq. 9-12), as wrenches about the inertial origin.
 #include "uvms/hydrodynamics/external_forces.hpp"
 
-#include "uvms/hydrodynamics/drag.hpp"
+#include <cassert>
+
+#include "../math/lazy_cross.hpp"
+#include "drag_kernels.hpp"
 
 namespace uvms {
+namespace {
 
-void external_forces(const Model& model, Data& data) {
+// a link's flow for the drag (before body_external_forces)
+[[gnu::always_inline]] inline void link_flow(const Model& model, const BodyConstants& bc,
+                                             const BodyData& bd, StripFlow& sf) {
+  sf.e = bd.R * bc.axis;
+  detail::strip_flow_of_link(sf.e, bc.length, bd.v_p - model.environment.current, bd.omega, sf);
+}
+
+// fills bd.f_grav, bd.f_drag and bd.f_ext from the body's pose and velocity (and a link's flow)
+[[gnu::always_inline]] inline void body_external_forces(const Model& model, const Body& body,
+                                                        const BodyConstants& bc,
+                                                        const StripFlow& sf, BodyData& bd) {
   const Environment& env = model.environment;
   const Effects& fx = model.effects;
+
+  // gravity m g at the CoM, buoyancy −ρ V g at the CoB (eq. 11-12); both along g, so
+  // r × m g − b × ρ V g = (m r − ρ V b) × g
+  const double m = fx.gravity ? body.mass : 0.0;
+  const double rho_V = fx.buoyancy ? env.fluid_density * body.volume : 0.0;
+  const Vec3 F_grav = (m - rho_V) * env.gravity;
+  const Vec3 N_grav = (m * bd.r - rho_V * bd.b).cross(env.gravity);
+
+  // drag from the velocity relative to the water, applied at the frame origin (the vehicle's
+  // CoM, or a link's joint point): a link's strip integrals directly in Σ_I with its axis R ê,
+  // the box's faces in Σ_0
+  Vec3 F_drag = Vec3::Zero(), N_drag = Vec3::Zero();
+  if (fx.drag) {
+    Vec3 n;
+    if (body.shape == Shape::kBox) {
+      const Vec3 v_rel = bd.v_p - env.current;
+      Vec3 f0, n0;
+      detail::box_drag(bc.face, bc.turn, env.fluid_density, bd.R.transpose() * v_rel,
+                       bd.R.transpose() * bd.omega, f0, n0);
+      F_drag.noalias() = bd.R * f0;
+      n.noalias() = bd.R * n0;
+    } else {
+      detail::strip_forces(sf, sf.e, bc.length, env.fluid_density * bc.strip, F_drag, n);
+    }
+    N_drag = n + detail::lazy_cross(bd.p, F_drag);
+  }
+  // written from the 3-vectors (a 6-vector stored in halves and reloaded whole stalls the
+  // store-to-load forwarding)
+  bd.f_grav << F_grav, N_grav;
+  bd.f_drag << F_drag, N_drag;
+  bd.f_ext << F_grav + F_drag, N_grav + N_drag;
+}
+
+}  // namespace
+
+void external_forces(const Model& model, Data& data) {
+  assert(data.constants.size() == model.bodies.size());
+  // every link's flow first: the branch between the two integration rules then resolves at
+  // once, instead of after a chain of square roots inside the integrals
+  if (model.effects.drag) {
+    for (int i = 1; i < model.nbodies(); ++i) {
+      link_flow(model, data.constants[i], data.bodies[i], data.strip_flows[i]);
+    }
+  }
   for (int i = 0; i < model.nbodies(); ++i) {
-    const Body& body = model.bodies[i];
-    BodyData& bd = data.bodies[i];
-
-    // gravity m g at the CoM, buoyancy −ρ V g at the CoB (eq. 11-12)
-    bd.f_grav.setZero();
-    if (fx.gravity) {
-      const Vec3 G = body.mass * env.gravity;
-      bd.f_grav.head<3>() += G;
-      bd.f_grav.tail<3>() += bd.r.cross(G);
-    }
-    if (fx.buoyancy) {
-      const Vec3 B = -env.fluid_density * body.volume * env.gravity;
-      bd.f_grav.head<3>() += B;
-      bd.f_grav.tail<3>() += bd.b.cross(B);
-    }
-
-    // drag from the velocity relative to the water, computed in the body frame, applied at the
-    // frame origin (the vehicle's CoM, or a link's joint point)
-    bd.f_drag.setZero();
-    if (fx.drag) {
-      const Vec3 v_rel = bd.R.transpose() * (bd.v_p - env.current);
-      const Vec3 w_body = bd.R.transpose() * bd.omega;
-      Vec3 f, n;
-      if (body.shape == Shape::kBox) {
-        box_drag(body, env.fluid_density, v_rel, w_body, f, n);
-      } else {
-        link_drag(body, env.fluid_density, v_rel, w_body, f, n);
-      }
-      const Vec3 F = bd.R * f;
-      bd.f_drag.head<3>() = F;
-      bd.f_drag.tail<3>() = bd.R * n + bd.p.cross(F);
-    }
-    bd.f_ext = bd.f_drag + bd.f_grav;
+    body_external_forces(model, model.bodies[i], data.constants[i], data.strip_flows[i],
+                         data.bodies[i]);
   }
 }
 

@@ -2,50 +2,83 @@
 #include "uvms/kinematics/kinematics.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cassert>
 
+#include "../math/lazy_cross.hpp"
+#include "poses_and_velocities.hpp"
 #include "uvms/math/rotation.hpp"
+#include "uvms/math/sincos.hpp"
 
 namespace uvms {
+namespace {
 
-void forward_kinematics(const Model& model, Data& data, const State& state) {
-  assert(data.bodies.size() == model.bodies.size());
-  assert(state.phi.size() == model.njoints());
+// the vehicle: frame origin at r_0, attitude from the unit quaternion
+[[gnu::always_inline]] inline void base_pose(const Body& body, const State& state, BodyData& bd) {
+  bd.R = state.q0.toRotationMatrix();
+  bd.p = state.r0;
+  bd.r.noalias() = state.r0 + bd.R * body.com;
+  bd.b.noalias() = state.r0 + bd.R * body.cob;
+}
 
-  // vehicle: frame origin at its centre of mass
-  BodyData& base = data.bodies[0];
-  base.R = state.q0.toRotationMatrix();
-  base.p = state.r0;
-  base.r = state.r0 + base.R * model.bodies[0].com;
-  base.b = state.r0 + base.R * model.bodies[0].cob;
-
-  // links, parents first: joint frame fixed in the parent, link frame turned by φ about the axis
-  for (int j = 0; j < model.njoints(); ++j) {
-    const Joint& joint = model.joints[j];
-    const Body& body = model.bodies[joint.body];
-    const BodyData& parent = data.bodies[body.parent];
-    BodyData& bd = data.bodies[joint.body];
-    const Mat3 R_joint = parent.R * joint.origin_R;
-    bd.p.noalias() = parent.p + parent.R * joint.origin_xyz;
-    bd.k.noalias() = R_joint * joint.axis;
-    const int kind = data.axis_kind[j];
-    if (kind == 3) {
-      bd.R.noalias() = R_joint * Eigen::AngleAxisd(state.phi[j], joint.axis).toRotationMatrix();
-    } else {
-      // about joint-frame axis `kind`: only the other two columns turn
-      const double c = std::cos(state.phi[j]), s = data.axis_sign[j] * std::sin(state.phi[j]);
-      const int a = (kind + 1) % 3, b = (kind + 2) % 3;
-      bd.R.col(kind) = R_joint.col(kind);
-      bd.R.col(a) = c * R_joint.col(a) + s * R_joint.col(b);
-      bd.R.col(b) = c * R_joint.col(b) - s * R_joint.col(a);
-    }
-    bd.r.noalias() = bd.p + bd.R * body.com;
-    bd.b.noalias() = bd.p + bd.R * body.cob;
-    bd.S.head<3>() = bd.p.cross(bd.k);
-    bd.S.tail<3>() = bd.k;
+// link j: joint frame fixed in the parent, link frame turned by φ about the axis; c, s are
+// cos φ and sin φ, `kind` and `sign` the joint's axis_kind and axis_sign
+[[gnu::always_inline]] inline void link_pose(const Joint& joint, const Body& body, int kind,
+                                             double sign, double c, double s,
+                                             const BodyData& parent, BodyData& bd) {
+  const Mat3 R_joint = parent.R * joint.origin_R;
+  bd.p.noalias() = parent.p + parent.R * joint.origin_xyz;
+  if (kind == 3) {
+    // Rodrigues: Rot(a, φ) = c E₃ + s ã + (1 − c) a aᵀ
+    const Vec3& a = joint.axis;
+    Mat3 turn = (1.0 - c) * a * a.transpose() + s * skew(a);
+    turn.diagonal().array() += c;
+    bd.k.noalias() = R_joint * a;
+    bd.R.noalias() = R_joint * turn;
+  } else {
+    // about joint-frame axis `kind`: only the other two columns turn
+    const double sk = sign * s;
+    const int a = (kind + 1) % 3, b = (kind + 2) % 3;
+    bd.k = sign * R_joint.col(kind);
+    bd.R.col(kind) = R_joint.col(kind);
+    bd.R.col(a) = c * R_joint.col(a) + sk * R_joint.col(b);
+    bd.R.col(b) = c * R_joint.col(b) - sk * R_joint.col(a);
   }
+  bd.r.noalias() = bd.p + bd.R * body.com;
+  bd.b.noalias() = bd.p + bd.R * body.cob;
+  bd.S.head<3>() = bd.p.cross(bd.k);
+  bd.S.tail<3>() = bd.k;
+}
 
-  // end-tips: the far end of each arm's last link
+// the vehicle's velocities from ν_0 = [ṙ_0; ω_0]
+[[gnu::always_inline]] inline void base_velocity(const Eigen::VectorXd& zeta, BodyData& bd) {
+  bd.omega = zeta.segment<3>(3);
+  bd.v_p = zeta.head<3>();
+  bd.v = bd.v_p + detail::lazy_cross(bd.omega, bd.r - bd.p);
+}
+
+// eq. 6-7 for one link: the joint point moves with the parent, the CoM with the link
+[[gnu::always_inline]] inline void link_velocity(double qd, const BodyData& parent, BodyData& bd) {
+  bd.qd = qd;
+  bd.omega = parent.omega + bd.k * qd;
+  bd.v_p = parent.v + detail::lazy_cross(parent.omega, bd.p - parent.r);
+  bd.v = bd.v_p + detail::lazy_cross(bd.omega, bd.r - bd.p);
+}
+
+// the joint angles' sines and cosines, four at a time
+void joint_sines_cosines(const Model& model, Data& data, const State& state) {
+  const int nj = model.njoints();
+  for (int j0 = 0; j0 < nj; j0 += 4) {
+    Eigen::Array4d phi = Eigen::Array4d::Zero(), s, c;
+    for (int k = 0; k < std::min(4, nj - j0); ++k) phi[k] = state.phi[j0 + k];
+    sin_cos<4>(phi, s, c);
+    data.sin_phi.segment<4>(j0) = s.matrix();
+    data.cos_phi.segment<4>(j0) = c.matrix();
+  }
+}
+
+// end-tips: the far end of each arm's last link
+void tips(const Model& model, Data& data) {
   for (int a = 0; a < model.narms(); ++a) {
     const Arm& arm = model.arms[a];
     const int last = model.joints[arm.first_joint + arm.njoints - 1].body;
@@ -55,23 +88,48 @@ void forward_kinematics(const Model& model, Data& data, const State& state) {
   }
 }
 
-void forward_velocities(const Model& model, Data& data, const State& state) {
-  assert(state.zeta.size() == model.nv());
-  BodyData& base = data.bodies[0];
-  base.omega = state.zeta.segment<3>(3);
-  base.v_p = state.zeta.head<3>();
-  base.v = base.v_p + base.omega.cross(base.r - base.p);
+}  // namespace
 
-  // eq. 6-7 recursively: the joint point moves with the parent, the CoM with the link
+void forward_kinematics(const Model& model, Data& data, const State& state) {
+  assert(data.bodies.size() == model.bodies.size());
+  assert(state.phi.size() == model.njoints());
+  base_pose(model.bodies[0], state, data.bodies[0]);
+  joint_sines_cosines(model, data, state);
+  // links, parents first
   for (int j = 0; j < model.njoints(); ++j) {
     const Joint& joint = model.joints[j];
-    const BodyData& parent = data.bodies[model.bodies[joint.body].parent];
-    BodyData& bd = data.bodies[joint.body];
-    bd.qd = state.zeta[6 + j];
-    bd.omega = parent.omega + bd.k * bd.qd;
-    bd.v_p = parent.v + parent.omega.cross(bd.p - parent.r);
-    bd.v = bd.v_p + bd.omega.cross(bd.r - bd.p);
+    const Body& body = model.bodies[joint.body];
+    link_pose(joint, body, data.axis_kind[j], data.axis_sign[j], data.cos_phi[j], data.sin_phi[j],
+              data.bodies[body.parent], data.bodies[joint.body]);
   }
+  tips(model, data);
+}
+
+void forward_velocities(const Model& model, Data& data, const State& state) {
+  assert(state.zeta.size() == model.nv());
+  base_velocity(state.zeta, data.bodies[0]);
+  for (int j = 0; j < model.njoints(); ++j) {
+    const int i = model.joints[j].body;
+    link_velocity(state.zeta[6 + j], data.bodies[model.bodies[i].parent], data.bodies[i]);
+  }
+}
+
+void detail::poses_and_velocities(const Model& model, Data& data, const State& state) {
+  assert(data.bodies.size() == model.bodies.size());
+  assert(state.phi.size() == model.njoints() && state.zeta.size() == model.nv());
+  base_pose(model.bodies[0], state, data.bodies[0]);
+  base_velocity(state.zeta, data.bodies[0]);
+  joint_sines_cosines(model, data, state);
+  for (int j = 0; j < model.njoints(); ++j) {
+    const Joint& joint = model.joints[j];
+    const Body& body = model.bodies[joint.body];
+    const BodyData& parent = data.bodies[body.parent];
+    BodyData& bd = data.bodies[joint.body];
+    link_pose(joint, body, data.axis_kind[j], data.axis_sign[j], data.cos_phi[j], data.sin_phi[j],
+              parent, bd);
+    link_velocity(state.zeta[6 + j], parent, bd);
+  }
+  tips(model, data);
 }
 
 void arm_jacobians(const Model& model, const Data& data, int arm, Eigen::Ref<Mat6> A,

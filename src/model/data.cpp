@@ -9,6 +9,8 @@ Data::Data(const Model& model)
     : bodies(model.bodies.size()),
       tip_position(model.arms.size(), Vec3::Zero()),
       tip_R(model.arms.size(), Mat3::Identity()),
+      sin_phi(Eigen::VectorXd::Zero((model.njoints() + 3) / 4 * 4)),
+      cos_phi(Eigen::VectorXd::Ones((model.njoints() + 3) / 4 * 4)),
       M(Eigen::MatrixXd::Zero(model.nv(), model.nv())),
       bias(Eigen::VectorXd::Zero(model.nv())),
       tau(Eigen::VectorXd::Zero(model.nv())),
@@ -38,6 +40,42 @@ Data::Data(const Model& model)
       }
     }
   }
+  // per-body constants of the inertia and drag models
+  constants.reserve(model.bodies.size());
+  for (const Body& body : model.bodies) constants.push_back(body_constants(body));
+  strip_flows.resize(model.bodies.size());
+}
+
+BodyConstants body_constants(const Body& body) {
+  BodyConstants bc;
+  auto is_diagonal = [](const Mat3& A) {
+    return A(0, 1) == 0.0 && A(0, 2) == 0.0 && A(1, 0) == 0.0 && A(1, 2) == 0.0 && A(2, 0) == 0.0 &&
+           A(2, 1) == 0.0;
+  };
+  bc.rotational = body.inertia + body.added_inertia;
+  bc.diagonal_added_mass = is_diagonal(body.added_mass);
+  bc.diagonal_inertia = is_diagonal(body.inertia);
+  bc.diagonal_rotational = is_diagonal(bc.rotational);
+  if (body.shape == Shape::kCylinder) {
+    // strip theory (eq. 9-10): f = −ρ ½ C_D D ∫₀ᴸ |w| w dx along ê
+    bc.length = body.tip.norm();
+    bc.axis = body.tip / bc.length;
+    bc.strip = 0.5 * body.drag_coefficients[0] * body.diameter;
+  } else {
+    // face drag (design §3): one projected area per axis; turning about k sweeps the plates
+    // normal to the other two axes i, j, and the plate normal to i spans L_j across the lever
+    // and L_k along the axis: ∫ r² |r| dr over [−L_j/2, L_j/2] gives L_j⁴/32
+    const Vec3& Ls = body.box;
+    const Vec3& Cd = body.drag_coefficients;
+    const Vec3 area(Ls.y() * Ls.z(), Ls.x() * Ls.z(), Ls.x() * Ls.y());
+    const Vec3 L4 = Ls.array().square().square().matrix();
+    for (int k = 0; k < 3; ++k) {
+      const int i = (k + 1) % 3, j = (k + 2) % 3;
+      bc.face[k] = 0.5 * Cd[k] * area[k];
+      bc.turn[k] = 0.5 * Ls[k] * (Cd[i] * L4[j] + Cd[j] * L4[i]) / 32.0;
+    }
+  }
+  return bc;
 }
 
 }  // namespace uvms

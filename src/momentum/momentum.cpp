@@ -1,31 +1,54 @@
 // Momentum with added mass (eq. 4-8), about the inertial origin in Σ_I.
 #include "uvms/momentum/momentum.hpp"
 
+#include <cassert>
+
 #include "uvms/math/rotation.hpp"
 
 namespace uvms {
+namespace {
+
+// R A Rᵀ for a symmetric A; a diagonal A is a sum of three dyads: (R diag(a)) Rᵀ
+[[gnu::always_inline]] inline Mat3 rotate_symmetric(const Mat3& R, const Mat3& A, bool diagonal) {
+  if (diagonal) return (R * A.diagonal().asDiagonal()) * R.transpose();
+  return R * A * R.transpose();
+}
+
+// M_T = m E₃ + R M_a Rᵀ, I_T = R (I + I_a) Rᵀ (eq. 4-5); without added mass m E₃ and R I Rᵀ
+[[gnu::always_inline]] inline void body_inertia(const Body& body, const BodyConstants& bc,
+                                                bool added_mass, BodyData& bd) {
+  if (added_mass) {
+    bd.M_T = rotate_symmetric(bd.R, body.added_mass, bc.diagonal_added_mass);
+    bd.M_T.diagonal().array() += body.mass;
+    bd.I_T = rotate_symmetric(bd.R, bc.rotational, bc.diagonal_rotational);
+  } else {
+    bd.M_T = body.mass * Mat3::Identity();
+    bd.I_T = rotate_symmetric(bd.R, body.inertia, bc.diagonal_inertia);
+  }
+}
+
+// the spatial inertia about the inertial origin, [[M_T, −M_T r̃], [r̃ M_T, I_T − r̃ M_T r̃]]
+// (the CoM velocity is ṙ = v_O − r̃ ω), written block by block into I
+[[gnu::always_inline]] inline void spatial_inertia(const BodyData& bd, Mat6& I) {
+  // H = r̃ M_T column by column, and H r̃ row by row: (h r̃) = −(r × h)ᵀ for a row h
+  Mat3 H;
+  for (int c = 0; c < 3; ++c) H.col(c) = bd.r.cross(bd.M_T.col(c));
+  Mat3 Q = bd.I_T;
+  for (int c = 0; c < 3; ++c) Q.row(c) += bd.r.cross(Vec3(H.row(c).transpose())).transpose();
+  I.topLeftCorner<3, 3>() = bd.M_T;
+  I.topRightCorner<3, 3>() = H.transpose();
+  I.bottomLeftCorner<3, 3>() = H;
+  I.bottomRightCorner<3, 3>() = Q;
+}
+
+}  // namespace
 
 void body_inertias(const Model& model, Data& data) {
-  const bool added = model.effects.added_mass;
+  assert(data.constants.size() == model.bodies.size());
   for (int i = 0; i < model.nbodies(); ++i) {
-    const Body& body = model.bodies[i];
     BodyData& bd = data.bodies[i];
-    // M_T = m E₃ + R M_a Rᵀ, I_T = R (I + I_a) Rᵀ (eq. 4-5)
-    if (added) {
-      bd.M_T.noalias() = bd.R * body.added_mass * bd.R.transpose();
-      bd.M_T.diagonal().array() += body.mass;
-      bd.I_T.noalias() = bd.R * (body.inertia + body.added_inertia) * bd.R.transpose();
-    } else {
-      bd.M_T = body.mass * Mat3::Identity();
-      bd.I_T.noalias() = bd.R * body.inertia * bd.R.transpose();
-    }
-    // spatial inertia about the origin: CoM velocity ṙ = v_O − r̃ ω
-    const Mat3 rx = skew(bd.r);
-    const Mat3 Mr = bd.M_T * rx;
-    bd.I_O.topLeftCorner<3, 3>() = bd.M_T;
-    bd.I_O.topRightCorner<3, 3>() = -Mr;
-    bd.I_O.bottomLeftCorner<3, 3>().noalias() = rx * bd.M_T;
-    bd.I_O.bottomRightCorner<3, 3>().noalias() = bd.I_T - rx * Mr;
+    body_inertia(model.bodies[i], data.constants[i], model.effects.added_mass, bd);
+    spatial_inertia(bd, bd.I_O);
   }
 }
 

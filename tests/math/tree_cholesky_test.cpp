@@ -56,6 +56,58 @@ TEST(TreeLdlt, SolvesLikeDenseCholeskyOnRandomTrees) {
   }
 }
 
+// a vehicle-manipulator tree: coordinates 0 … 5 a chain, the rest hanging from 5 in random
+// chains and branches (the factorization's root-block path)
+std::vector<int> random_vehicle_tree(int n, std::mt19937& rng) {
+  std::vector<int> parent(n);
+  for (int k = 0; k < 6; ++k) parent[k] = k - 1;
+  for (int k = 6; k < n; ++k) parent[k] = std::uniform_int_distribution<int>(5, k - 1)(rng);
+  return parent;
+}
+
+TEST(TreeLdlt, SolvesLikeDenseCholeskyOnVehicleTrees) {
+  std::mt19937 rng(41);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 6 + trial % 16;
+    const std::vector<int> parent = random_vehicle_tree(n, rng);
+    const TreeSparsity tree(parent);
+    ASSERT_TRUE(tree.root_block);
+    const Eigen::MatrixXd M = random_tree_matrix(parent, rng);
+    Eigen::MatrixXd LD = M;
+    ASSERT_TRUE(tree_ldlt_factor(tree, LD));
+    Eigen::VectorXd b(n);
+    for (int k = 0; k < n; ++k) b[k] = std::uniform_real_distribution<double>(-1.0, 1.0)(rng);
+    Eigen::VectorXd x = b;
+    tree_ldlt_solve(tree, LD, x);
+    const Eigen::VectorXd x_dense = M.llt().solve(b);
+    EXPECT_LT((x - x_dense).norm(), 1e-10 * x_dense.norm()) << "n = " << n;
+    // the same factor as the entry-by-entry elimination of any tree, with no fill-in, and only
+    // the pattern's entries touched
+    Eigen::MatrixXd L = Eigen::MatrixXd::Identity(n, n);
+    Eigen::VectorXd d(n);
+    for (int k = 0; k < n; ++k) {
+      d[k] = LD(k, k);
+      for (int i = parent[k]; i >= 0; i = parent[i]) L(k, i) = LD(k, i);
+    }
+    EXPECT_LT((L.transpose() * d.asDiagonal() * L - M).norm(), 1e-12 * M.norm());
+    for (int k = 0; k < n; ++k) {
+      for (int i = 0; i < n; ++i) {
+        bool ancestor = i == k;
+        for (int a = parent[k]; a >= 0; a = parent[a]) ancestor = ancestor || a == i;
+        if (!ancestor) EXPECT_EQ(LD(k, i), M(k, i)) << "entry " << k << ", " << i;
+      }
+    }
+  }
+}
+
+TEST(TreeLdlt, FindsTheRootBlockOnlyWhereEveryOuterCoordinateHangsFromIt) {
+  EXPECT_TRUE(TreeSparsity({-1, 0, 1, 2, 3, 4}).root_block);
+  EXPECT_TRUE(TreeSparsity({-1, 0, 1, 2, 3, 4, 5, 6, 5}).root_block);
+  EXPECT_FALSE(TreeSparsity({-1, 0, 1, 2, 3, 4, 3}).root_block);  // hangs from 3
+  EXPECT_FALSE(TreeSparsity({-1, 0, 1, 2, 3, 3, 5}).root_block);  // 0 … 5 not a chain
+  EXPECT_FALSE(TreeSparsity({-1, 0, 1, 2, 3}).root_block);        // too small
+}
+
 TEST(TreeLdlt, RejectsIndefiniteMatricesAndBadTrees) {
   const TreeSparsity chain({-1, 0});
   Eigen::MatrixXd M(2, 2);

@@ -6,8 +6,13 @@
 /// parent of coordinate k (−1 at the root, parent[k] < k), M(i, j) ≠ 0 only if one of i, j is an
 /// ancestor of the other, and the factor has the same pattern: no fill-in. It costs O(Σ depth²)
 /// instead of O(n³/3), and needs no square roots; for the dual-arm robot the two arms never
-/// couple. The vehicle's six coordinates form a chain at the root, so its 6 × 6 block is
-/// factorized densely.
+/// couple.
+///
+/// A vehicle-manipulator tree has a root block: the vehicle's six coordinates form a chain at the
+/// root and every other coordinate descends from the last of them. Then the 6 × 6 block is dense
+/// and every other row couples to all of it, so the factorization keeps the block's Schur
+/// complement and each row's coupling as fixed-size 6-vectors instead of walking ancestor lists
+/// entry by entry (the same arithmetic, in another order).
 
 #include <Eigen/Core>
 #include <vector>
@@ -17,6 +22,9 @@ namespace uvms {
 /// The ancestor lists of a tree of coordinates, flattened so the factorization reads them
 /// without chasing parent pointers.
 struct TreeSparsity {
+  /// Size of the root block (the vehicle's six coordinates).
+  static constexpr int kRootBlock = 6;
+
   TreeSparsity() = default;
   /// Throws std::invalid_argument unless −1 ≤ parent[k] < k for every k.
   explicit TreeSparsity(const std::vector<int>& parent);
@@ -25,6 +33,9 @@ struct TreeSparsity {
   std::vector<int> parent;
   std::vector<int> start;      ///< ancestors of k are ancestors[start[k] .. start[k + 1])
   std::vector<int> ancestors;  ///< nearest first
+  /// Coordinates 0 … kRootBlock − 1 form a chain from the root and every other coordinate
+  /// descends from the last of them (so each of their ancestor lists ends with the whole block).
+  bool root_block = false;
 };
 
 /// Factorizes the symmetric positive definite `M` in place: afterwards M(k, i), i an ancestor of

@@ -44,6 +44,40 @@ struct BodyData {
   Vec6 f = Vec6::Zero();          ///< wrench the parent transmits to the subtree, about the origin
 };
 
+/// Constants of one body that the step functions would otherwise recompute on every call,
+/// derived from the Model's bodies once, in Data's constructor (as the joint-axis kinds are):
+/// rebuild Data after editing a model's bodies. The environment (ρ, g, current) and the effect
+/// switches are read at every call, never cached.
+struct BodyConstants {
+  // inertia (body frame)
+  Mat3 rotational = Mat3::Zero();    ///< I + I_a about the CoM, kg m²
+  bool diagonal_added_mass = false;  ///< M_a is diagonal: R M_a Rᵀ is a sum of three dyads
+  bool diagonal_inertia = false;     ///< I is diagonal
+  bool diagonal_rotational = false;  ///< I + I_a is diagonal
+
+  // strip drag of a link (eq. 9-10)
+  Vec3 axis = Vec3::Zero();  ///< ê = tip / L, unit, body frame
+  double length = 0.0;       ///< L = |tip|, m
+  double strip = 0.0;        ///< ½ C_D D, m (times ρ: the strip-theory constant)
+
+  // face drag of the vehicle's box, per axis of Σ_0 (see box_drag)
+  Vec3 face = Vec3::Zero();  ///< ½ C_k A_k, m²
+  Vec3 turn = Vec3::Zero();  ///< ½ L_k (C_i L_j⁴ + C_j L_i⁴) / 32, m⁵
+};
+
+/// Scratch of the drag model: a link's axis ê and normal flow w(x) = w0 + x w1 in Σ_I,
+/// |w(x)|² = A + 2 B x + C x², s_lo = |w(0)|, s_hi = |w(L)|, sa = |w1|, and whether the strip
+/// integrals take Gauss-Legendre (else the closed form). external_forces finds every link's flow
+/// before it integrates any, so that the choice is known early.
+struct StripFlow {
+  Vec3 e = Vec3::Zero(), w0 = Vec3::Zero(), w1 = Vec3::Zero();
+  double A = 0.0, B = 0.0, C = 0.0, s_lo = 0.0, s_hi = 0.0, sa = 0.0;
+  bool gauss = true;
+};
+
+/// The constants of one body (Data's constructor calls it for every body).
+BodyConstants body_constants(const Body& body);
+
 /// Workspace for one Model.
 struct Data {
   explicit Data(const Model& model);
@@ -53,6 +87,8 @@ struct Data {
   // end-tips (forward_kinematics), one per arm
   std::vector<Vec3> tip_position;  ///< p_e in Σ_I, m
   std::vector<Mat3> tip_R;         ///< end-tip attitude ^I R_e (the last link's frame)
+  /// sin φ and cos φ of the joint angles (forward_kinematics), padded to a multiple of four
+  Eigen::VectorXd sin_phi, cos_phi;
 
   // dynamics (eq. 13)
   Eigen::MatrixXd M;         ///< mass matrix M(q), nv × nv
@@ -66,6 +102,8 @@ struct Data {
   /// How each joint turns: 0, 1, 2 about its joint frame's x, y, z (sign in axis_sign), 3 any.
   std::vector<int> axis_kind;
   std::vector<double> axis_sign;
+  std::vector<BodyConstants> constants;  ///< one per body
+  std::vector<StripFlow> strip_flows;    ///< one per body (links only), external_forces' scratch
 
   // momentum (eq. 8)
   Mat6 C = Mat6::Zero();  ///< s = C ν_0 + D φ̇
