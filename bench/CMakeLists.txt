@@ -10,3 +10,8 @@ if(TARGET mujoco::mujoco)
   add_executable(uvms_mujoco_bench ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_bench.cpp)
   target_link_libraries(uvms_mujoco_bench PRIVATE uvms::uvms mujoco::mujoco benchmark::benchmark)
 endif()
+
+# The integration-step study (bench/README.md): a plain program, not a Google Benchmark.
+find_package(CLI11 REQUIRED)
+add_executable(uvms_step_study ${CMAKE_CURRENT_SOURCE_DIR}/step_study.cpp)
+target_link_libraries(uvms_step_study PRIVATE uvms::uvms CLI11::CLI11)

@@ -20,7 +20,7 @@ trajectory:
     left: [-0.2, 0.1, -0.2]
 
 duration: 40.0               # s
-step: 0.001                  # integration step h, s
+step: 0.0025                 # integration step h, s (bench/README.md, "Step study")
 seed: 1                      # every random number comes from this
 current: [0.0, 0.0, 0.0]     # water current in Σ_I, m/s
 

@@ -21,7 +21,7 @@ trajectory:
     left: [0.0, 0.0, 0.0]        # "kept the same as the initial position"
 
 duration: 40.0               # s
-step: 0.001                  # integration step h, s
+step: 0.0025                 # integration step h, s (bench/README.md, "Step study")
 seed: 1                      # every random number comes from this
 current: [0.0, 0.0, 0.0]     # water current in Σ_I, m/s
 

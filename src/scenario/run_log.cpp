@@ -269,13 +269,13 @@ RunSummary RunLog::summarize(const Bands& bands, std::string_view settings_json)
     check(m, tip + late_label + " (m)", bands.tip_position_late, true);
   }
 
-  // time in saturation: ticks with the flag set, each holding its command for one period
+  // time in saturation: each row's flag (thrusters) or fraction (joints) of one period
   auto saturation = [&](const std::vector<std::string>& names, int first) {
     std::vector<SaturationTime> out;
     for (std::size_t i = 0; i < names.size(); ++i) {
-      int ticks = 0;
-      for (int r = 0; r < rows_; ++r) ticks += (*this)(r, first + static_cast<int>(i)) > 0.5;
-      out.push_back({names[i], ticks * period_});
+      double periods = 0.0;
+      for (int r = 0; r < rows_; ++r) periods += (*this)(r, first + static_cast<int>(i));
+      out.push_back({names[i], periods * period_});
     }
     return out;
   };

@@ -28,7 +28,7 @@ std::vector<Vec3> tip_positions(const Model& model, const State& state) {
   return data.tip_position;
 }
 
-std::unique_ptr<Controller> make_controller(const Scenario& sc, const TipTrajectory& trajectory) {
+std::unique_ptr<Controller> controller_for(const Scenario& sc, const TipTrajectory& trajectory) {
   const ControllerSettings& c = sc.controller;
   if (c.type == ControllerSettings::Type::kKinematic) {
     return std::make_unique<KinematicController>(sc.model, c, trajectory, sc.base_position,
@@ -39,9 +39,11 @@ std::unique_ptr<Controller> make_controller(const Scenario& sc, const TipTraject
 }
 
 // one log row: time, thrust acting, true vehicle pose and error, true joint angles, joint
-// commands, tips desired, true and error, cond(W), saturation flags
+// commands, tips desired, true and error, cond(W), the thrusters' saturation flags of this tick
+// and the fraction of the period before it in which each servo was clamped
 void record(RunLog& log, double t, const Plant& plant, const Data& truth,
-            const TipTrajectory& trajectory, const Scenario& sc, const ControlCommand& cmd) {
+            const TipTrajectory& trajectory, const Scenario& sc, const ControlCommand& cmd,
+            const Eigen::VectorXd& joint_clamped) {
   const RunLog::Layout& c = log.layout();
   double* row = log.append();
   row[c.t] = t;
@@ -71,8 +73,7 @@ void record(RunLog& log, double t, const Plant& plant, const Data& truth,
   for (int i = 0; i < static_cast<int>(cmd.thruster_saturated.size()); ++i) {
     row[c.sat_thruster + i] = cmd.thruster_saturated[i];
   }
-  const std::vector<bool>& sat = plant.servos().saturated();
-  for (int j = 0; j < sc.model.njoints(); ++j) row[c.sat_joint + j] = sat[j] ? 1.0 : 0.0;
+  for (int j = 0; j < sc.model.njoints(); ++j) row[c.sat_joint + j] = joint_clamped[j];
 }
 
 void apply(Plant& plant, const ControlCommand& cmd) {
@@ -86,7 +87,17 @@ void apply(Plant& plant, const ControlCommand& cmd) {
 
 }  // namespace
 
+std::unique_ptr<Controller> make_controller(const Scenario& sc) {
+  return controller_for(sc,
+                        TipTrajectory(tip_positions(sc.model, initial_state(sc)), sc.trajectory));
+}
+
 RunLog run_scenario(const Scenario& sc, const ProgressFn& progress) {
+  std::unique_ptr<Controller> controller = make_controller(sc);
+  return run_scenario(sc, *controller, progress);
+}
+
+RunLog run_scenario(const Scenario& sc, Controller& controller, const ProgressFn& progress) {
   const double h = sc.step, T = sc.controller.period;
   const long steps_per_tick = std::lround(T / h);
   const long delay_steps = std::lround(sc.controller.delay / h);
@@ -95,7 +106,6 @@ RunLog run_scenario(const Scenario& sc, const ProgressFn& progress) {
   const State x0 = initial_state(sc);
   Plant plant(sc.model, sc.actuators, sc.sensors, x0, sc.current, sc.seed);
   const TipTrajectory trajectory(tip_positions(sc.model, x0), sc.trajectory);
-  std::unique_ptr<Controller> controller = make_controller(sc, trajectory);
   const bool torque_mode = sc.controller.type == ControllerSettings::Type::kRac &&
                            sc.controller.rac.joint_mode == RacSettings::JointMode::kTorque;
   RunLog log(sc.model, torque_mode ? JointCommandUnit::kTorque : JointCommandUnit::kRate,
@@ -104,6 +114,10 @@ RunLog run_scenario(const Scenario& sc, const ProgressFn& progress) {
 
   ControlCommand pending;  // computed, waiting for the computation delay to pass
   long apply_at = -1;
+  // per joint: the fraction of the steps since the last tick in which its servo was clamped
+  // (a saturation right after a command change lasts a few ms: a tick-sampled flag misses it)
+  Eigen::VectorXd joint_clamped = Eigen::VectorXd::Zero(sc.model.njoints());
+  const double per_step = 1.0 / static_cast<double>(steps_per_tick);
   for (long n = 0; n <= nsteps; ++n) {
     const double t = static_cast<double>(n) * h;
     // a delayed command falls due
@@ -111,7 +125,7 @@ RunLog run_scenario(const Scenario& sc, const ProgressFn& progress) {
     // controller tick: read the sensors, compute the command, record the true state
     if (n % steps_per_tick == 0) {
       const int k = static_cast<int>(n / steps_per_tick);
-      const ControlCommand& cmd = controller->update(plant.sensors().measurement(), k, t);
+      const ControlCommand& cmd = controller.update(plant.sensors().measurement(), k, t);
       if (delay_steps == 0) {
         apply(plant, cmd);
       } else {
@@ -119,11 +133,16 @@ RunLog run_scenario(const Scenario& sc, const ProgressFn& progress) {
         apply_at = n + delay_steps;
       }
       forward_kinematics(plant.model(), truth, plant.state());
-      record(log, t, plant, truth, trajectory, sc, cmd);
+      record(log, t, plant, truth, trajectory, sc, cmd, joint_clamped);
+      joint_clamped.setZero();
       if (progress && k % 20 == 0) progress(t);
     }
     // physics up to the next step (the plant samples its sensors at the end of each step)
-    if (n < nsteps) plant.step(h);
+    if (n < nsteps) {
+      plant.step(h);
+      const std::vector<bool>& clamped = plant.servos().saturated();
+      for (int j = 0; j < sc.model.njoints(); ++j) joint_clamped[j] += clamped[j] ? per_step : 0.0;
+    }
   }
   return log;
 }

@@ -39,7 +39,7 @@ Plant::Plant(const Model& model, const ActuatorSettings& actuators, const Sensor
     : model_(with_current(model, current)),
       data_(model_),
       state_(checked(model_, initial)),
-      work_(model_),
+      work_(model_, model_.njoints()),
       thrusters_(model_, actuators),
       servos_(model_, actuators,
               static_dynamics(model_, data_, state_).M.diagonal().tail(model_.njoints())),
@@ -51,14 +51,18 @@ Plant::Plant(const Model& model, const ActuatorSettings& actuators, const Sensor
 }
 
 void Plant::step(double h) {
-  // actuator outputs at the start of the step, held over it
-  const int nj = model_.njoints();
-  u_.head<6>() = thrusters_.base_wrench(state_.q0.toRotationMatrix());
-  u_.tail(nj) = servos_.torques(state_.phi_dot(), h);
-  rk4_step(model_, data_, work_, state_, u_, h);
+  servos_.torques(state_.phi_dot());  // the servo outputs at the start of the step, for the log
+  rk4_step(model_, data_, work_, state_, servos_.integral(), *this, h);
+  u_ = work_.u[0];
   thrusters_.step(h);
   time_ += h;
   sensors_.sample(time_, state_);
+}
+
+void Plant::evaluate(double dt, const State& stage, const Eigen::VectorXd& aux, Eigen::VectorXd& u,
+                     Eigen::VectorXd& aux_dot) {
+  u.head<6>() = thrusters_.base_wrench(stage.q0.toRotationMatrix(), dt);
+  servos_.law(stage.phi_dot(), aux, u.tail(model_.njoints()), aux_dot);
 }
 
 }  // namespace uvms

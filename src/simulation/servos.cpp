@@ -68,24 +68,35 @@ void JointServos::preload(const Eigen::Ref<const Eigen::VectorXd>& tau) {
   }
 }
 
-const Eigen::VectorXd& JointServos::torques(const Eigen::Ref<const Eigen::VectorXd>& phi_dot,
-                                            double h) {
-  assert(phi_dot.size() == size());
+void JointServos::law(const Eigen::Ref<const Eigen::VectorXd>& phi_dot,
+                      const Eigen::Ref<const Eigen::VectorXd>& z, Eigen::Ref<Eigen::VectorXd> tau,
+                      Eigen::Ref<Eigen::VectorXd> z_dot) const {
+  assert(phi_dot.size() == size() && z.size() == size());
+  assert(tau.size() == size() && z_dot.size() == size());
   for (int j = 0; j < size(); ++j) {
     const double limit = torque_limit_[j];
     if (mode_ == Mode::kTorque) {
-      tau_[j] = clamp(commands_[j], limit);
-      saturated_[j] = std::abs(commands_[j]) > limit;
+      tau[j] = clamp(commands_[j], limit);
+      z_dot[j] = 0.0;
       continue;
     }
-    // PI on the rate error; the integral advances unless that deepens a saturation
+    // PI on the rate error; back-calculation: while clamped, the integral tracks the limit
     const double e = commands_[j] - phi_dot[j];
-    const double tau = kp_[j] * e + ki_[j] * integral_[j];
-    const bool high = tau > limit;
-    const bool low = tau < -limit;
-    tau_[j] = clamp(tau, limit);
-    saturated_[j] = high || low;
-    if (!(high && e > 0.0) && !(low && e < 0.0)) integral_[j] += e * h;
+    const double raw = kp_[j] * e + ki_[j] * z[j];
+    tau[j] = clamp(raw, limit);
+    z_dot[j] = kp_[j] > 0.0 ? e + (tau[j] - raw) / kp_[j] : e;
+  }
+}
+
+const Eigen::VectorXd& JointServos::torques(const Eigen::Ref<const Eigen::VectorXd>& phi_dot) {
+  assert(phi_dot.size() == size());
+  for (int j = 0; j < size(); ++j) {
+    const double limit = torque_limit_[j];
+    const double raw = mode_ == Mode::kTorque
+                           ? commands_[j]
+                           : kp_[j] * (commands_[j] - phi_dot[j]) + ki_[j] * integral_[j];
+    tau_[j] = clamp(raw, limit);
+    saturated_[j] = std::abs(raw) > limit;
   }
   return tau_;
 }

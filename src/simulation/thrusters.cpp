@@ -103,10 +103,21 @@ void ThrusterBank::step(double h) {
   }
 }
 
-Vec6 ThrusterBank::base_wrench(const Mat3& R_I0) const {
+Vec6 ThrusterBank::base_wrench(const Mat3& R_I0) const { return base_wrench(R_I0, 0.0); }
+
+Vec6 ThrusterBank::base_wrench(const Mat3& R_I0, double dt) const {
   // resultant in Σ_0, then both parts rotated to Σ_I
   Vec6 w_0;
-  w_0.noalias() = matrix_ * thrusts_;
+  if (time_constant_ == 0.0 || dt == 0.0) {
+    w_0.noalias() = matrix_ * thrusts_;
+  } else {
+    const double gain = -std::expm1(-dt / time_constant_);
+    w_0.setZero();
+    for (int i = 0; i < size(); ++i) {
+      const double F = thrusts_[i] + gain * (curves_[i].thrust(voltages_[i]) - thrusts_[i]);
+      w_0 += F * matrix_.col(i);
+    }
+  }
   Vec6 w_I;
   w_I.head<3>().noalias() = R_I0 * w_0.head<3>();
   w_I.tail<3>().noalias() = R_I0 * w_0.tail<3>();

@@ -122,7 +122,7 @@ TEST(Scenario, Case1HasThePapersValues) {
   EXPECT_EQ(s.trajectory.time_law, TrajectorySettings::TimeLaw::kQuintic);
   EXPECT_DOUBLE_EQ(s.trajectory.duration, 15.0);
   EXPECT_DOUBLE_EQ(s.duration, 40.0);
-  EXPECT_DOUBLE_EQ(s.step, 1e-3);
+  EXPECT_DOUBLE_EQ(s.step, 2.5e-3);  // not the paper's: the step study's (bench/README.md)
 
   // the bands of Figs. 6-7: ±0.05 m, ±0.1 rad, ±0.03 m, ±0.01 m after 20 s
   EXPECT_DOUBLE_EQ(s.bands.base_position, 0.05);
@@ -468,7 +468,7 @@ TEST(ScenarioError, GainsOutsideTheConvergenceCondition) {
 
 TEST(ScenarioError, NonPositivePeriodStepDurationOrRates) {
   EXPECT_TRUE(fails_with(edit("period: 0.05", "period: 0"), "controller.period", "must be > 0"));
-  EXPECT_TRUE(fails_with(edit("step: 0.001", "step: -0.001"), "step", "must be > 0"));
+  EXPECT_TRUE(fails_with(edit("step: 0.0025", "step: -0.0025"), "step", "must be > 0"));
   EXPECT_TRUE(fails_with(edit("duration: 40.0", "duration: 0"), "duration", "must be > 0"));
   EXPECT_TRUE(
       fails_with(edit("duration: 15.0", "duration: 0.0"), "trajectory.duration", "must be > 0"));
@@ -486,12 +486,12 @@ TEST(ScenarioError, NonPositivePeriodStepDurationOrRates) {
 
 TEST(ScenarioError, PeriodNotAWholeNumberOfSteps) {
   EXPECT_TRUE(fails_with(edit("period: 0.05", "period: 0.0505"), "controller.period",
-                         "must be a whole number of integration steps (0.001 s); T/h = 50.5"));
+                         "must be a whole number of integration steps (0.0025 s); T/h = 20.2"));
   // within 1e-9 relative is accepted
   EXPECT_NO_THROW(parse_scenario(edit("period: 0.05", "period: 0.05000000000001").text, "ok"));
   // only the step given: the step is blamed
   const Edited e =
-      edit("  period: 0.05 ", "  # period ", 1, edit("step: 0.001", "step: 0.003").text);
+      edit("  period: 0.05 ", "  # period ", 1, edit("step: 0.0025", "step: 0.003").text);
   EXPECT_TRUE(fails_with(e.text, "step", line_of(e.text, "step: 0.003"),
                          "whole number of integration steps"));
 }

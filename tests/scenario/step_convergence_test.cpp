@@ -1,10 +1,7 @@
-// Convergence in the integration step (design §3: default h = 1 ms): case 1's end-tip trajectory
-// with h = 1 ms against h = 0.1 ms, logged row by row at the controller ticks, must agree to
-// 1e-5 m. Here with the plant smooth between ticks — joints in torque mode (commands held over
-// the tick, no servo loop sampled at h) and a thrust curve without a dead band — so the
-// comparison measures the integrator. (With the default velocity-mode servos the plant is only
-// first order in h, because the PI loop is evaluated once per step; and the dead band makes runs
-// that differ by ~1e-6 m part by ~5e-5 m. Both are open work: see bench/README.md.)
+// Convergence in the integration step (issue 5): the built-in cases at their default step h
+// against a run at h/10, end-tips compared row by row at the controller ticks, must agree to
+// 1e-5 m; and the commands of the fine run, replayed open loop at h, isolate the integrator's
+// share. (The full study over several steps: build/bench/uvms_step_study, bench/README.md.)
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "uvms/control/command_replay.hpp"
 #include "uvms/scenario/runner.hpp"
 #include "uvms/scenario/scenario.hpp"
 
@@ -26,48 +24,75 @@ struct Difference {
   double t = 0.0;    // s, where it occurs
 };
 
-// the largest end-tip position difference between two runs of one scenario at different steps
-Difference tip_difference(const Scenario& coarse, const Scenario& fine) {
-  const RunLog a = run_scenario(coarse);
-  const RunLog b = run_scenario(fine);
+// the largest end-tip position difference between two logs of the same ticks
+Difference tip_difference(const RunLog& a, const RunLog& b) {
   EXPECT_EQ(a.rows(), b.rows());
-  std::vector<int> columns;
-  for (int arm = 0; arm < coarse.model.narms(); ++arm) {
-    for (const char* axis : {"x", "y", "z"}) {
-      columns.push_back(a.column("tip" + a.arm_tag(arm) + "_" + axis + "_m"));
-    }
-  }
   Difference d;
   for (int r = 0; r < std::min(a.rows(), b.rows()); ++r) {
-    EXPECT_NEAR(a(r, a.column("t_s")), b(r, b.column("t_s")), 1e-9);  // n h, rounded
-    for (int c : columns) {
-      const double e = std::abs(a(r, c) - b(r, c));
-      if (e > d.max) d = {e, a(r, a.column("t_s"))};
+    EXPECT_NEAR(a(r, a.layout().t), b(r, b.layout().t), 1e-9);  // n h, rounded
+    for (const int c : a.layout().tip) {
+      for (int i = 0; i < 3; ++i) {
+        const double e = std::abs(a(r, c + i) - b(r, c + i));
+        if (e > d.max) d = {e, a(r, a.layout().t)};
+      }
     }
   }
   return d;
 }
 
-// the same comparison with the plant smooth between ticks: joint torques from the controller
-// (held over the tick like the thrusts) and thrust proportional to voltage (no dead band)
-TEST(StepConvergence, RigidPlantAt1msMatches0_1ms) {
-  auto smooth = [](Scenario sc) {
-    for (Thruster& t : sc.model.thrusters) {
-      t.curve.dead_band = 0.0;
-      t.curve.forward = {0.0, 4.0, 0.0};  // N per V: 16 N at 4 V
-      t.curve.reverse = {0.0, 2.2, 0.0};  // -8.8 N at -4 V
-    }
-    return sc;
-  };
-  const Scenario coarse = smooth(load_scenario("case1", {"controller.rac.joint_mode=torque"}));
-  const Scenario fine =
-      smooth(load_scenario("case1", {"controller.rac.joint_mode=torque", "step=0.0001"}));
-  const Difference d = tip_difference(coarse, fine);
+// the scenario at a tenth of its default step
+Scenario finer(const std::string& name) {
+  const Scenario sc = load_scenario(name);
+  char step[64];
+  std::snprintf(step, sizeof step, "step=%.17g", sc.step / 10.0);
+  return load_scenario(name, {step});
+}
+
+class DefaultStep : public testing::TestWithParam<const char*> {};
+
+TEST_P(DefaultStep, EndTipsMatchATenTimesFinerStep) {
+  const Scenario coarse = load_scenario(GetParam());
+  const Scenario fine = finer(GetParam());
+  std::unique_ptr<Controller> controller = make_controller(fine);
+  CommandRecorder recorder(*controller);
+  const RunLog fine_log = run_scenario(fine, recorder);
+
+  // closed loop: the criterion
+  const Difference closed = tip_difference(run_scenario(coarse), fine_log);
+  // the fine run's commands replayed at the coarse step: the integrator's error alone
+  CommandReplay replay(recorder.commands());
+  const Difference replayed = tip_difference(run_scenario(coarse, replay), fine_log);
   std::printf(
-      "[ step    ] case1, torque mode, no dead band, h = 1 ms vs 0.1 ms: max tip "
-      "difference %.3g m at t = %g s\n",
-      d.max, d.t);
-  EXPECT_LE(d.max, kTolerance) << "at t = " << d.t << " s";
+      "[ step    ] %s, h = %g s vs %g s: max tip difference %.3g m closed loop (t = %g s), "
+      "%.3g m replayed (t = %g s)\n",
+      GetParam(), coarse.step, fine.step, closed.max, closed.t, replayed.max, replayed.t);
+  EXPECT_LE(closed.max, kTolerance) << "at t = " << closed.t << " s";
+  EXPECT_LE(replayed.max, kTolerance) << "at t = " << replayed.t << " s";
+  // the two runs are different computations (the step override took effect)
+  EXPECT_GT(closed.max, 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(BuiltIn, DefaultStep, testing::Values("case1", "case2"));
+
+TEST(CommandReplay, ReproducesTheRecordedRunExactly) {
+  const Scenario sc = load_scenario("case1", {"duration=5"});
+  std::unique_ptr<Controller> controller = make_controller(sc);
+  CommandRecorder recorder(*controller);
+  const RunLog recorded = run_scenario(sc, recorder);
+  ASSERT_EQ(static_cast<int>(recorder.commands().size()), recorded.rows());
+  CommandReplay replay(recorder.commands());
+  const RunLog replayed = run_scenario(sc, replay);
+  ASSERT_EQ(replayed.rows(), recorded.rows());
+  for (int r = 0; r < recorded.rows(); ++r) {
+    for (int c = 0; c < recorded.columns(); ++c) {
+      const double a = recorded(r, c), b = replayed(r, c);
+      ASSERT_TRUE(a == b || (std::isnan(a) && std::isnan(b)))
+          << recorded.names()[c] << " row " << r;
+    }
+  }
+  // a tick beyond the recording is an error, not a silent hold
+  CommandReplay short_replay({recorder.commands().front()});
+  EXPECT_THROW(run_scenario(sc, short_replay), std::out_of_range);
 }
 
 }  // namespace

@@ -1,8 +1,11 @@
 // The plant: a trimmed robot at rest stays at rest, thrust moves the vehicle the way it points,
-// and the step applies what the actuators hold (design §5-6).
+// the step applies what the actuators hold, and keeps RK4's fourth order with the actuators in
+// the loop (design §5-6).
 #include "uvms/simulation/plant.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "test_models.hpp"
 #include "uvms/dynamics/forward_dynamics.hpp"
@@ -72,7 +75,7 @@ TEST(Plant, EachThrusterPairMovesTheVehicleAlongItsDirection) {
   }
 }
 
-TEST(Plant, StepAppliesTheHeldActuatorOutputs) {
+TEST(Plant, StepRecordsTheActuatorOutputsAtItsStart) {
   const Model model = test::load_test_model("paper_uvms");
   Plant plant(model, ActuatorSettings{}, ideal_sensors(), case1_start(model), Vec3::Zero(), 1);
   EXPECT_EQ(plant.applied_input(), Eigen::VectorXd::Zero(model.nv()));
@@ -104,6 +107,44 @@ TEST(Plant, OwnsItsModelWithTheGivenCurrent) {
   EXPECT_GT(plant.state().zeta[0], 0.0);
   EXPECT_THROW(Plant(model, ActuatorSettings{}, ideal_sensors(), State(), Vec3::Zero(), 1),
                std::invalid_argument);
+}
+
+// thrust fixed in the turning vehicle, the servos' PI loops on the joint rates and the thrust lag
+// all act at every RK4 stage: halving h divides the error by about 2⁴ (drag off: |w| w is only
+// C¹ where a flow component changes sign, which would blur the order)
+TEST(Plant, StepIsFourthOrderWithTheActuatorsInTheLoop) {
+  Model model = test::load_test_model("paper_uvms");
+  model.effects.drag = false;
+  ActuatorSettings actuators;
+  actuators.thruster_time_constant = 0.05;
+  State start = case1_start(model);
+  const Eigen::VectorXd rates = Eigen::VectorXd::LinSpaced(model.njoints(), -0.1, 0.1);
+  start.zeta << 0.05, 0.02, -0.01, 0.1, -0.15, 0.2, rates;
+  Eigen::VectorXd volts(6);
+  volts << 2.0, -3.0, 4.0, 1.5, -2.5, 3.5;
+  auto run = [&](double h) {
+    Plant plant(model, actuators, ideal_sensors(), start, Vec3::Zero(), 1);
+    plant.thrusters().set_voltages(volts);
+    plant.servos().set_velocity_commands(rates);
+    const int steps = static_cast<int>(std::lround(0.4 / h));
+    for (int k = 0; k < steps; ++k) {
+      plant.step(h);
+      for (int j = 0; j < model.njoints(); ++j) EXPECT_FALSE(plant.servos().saturated()[j]);
+    }
+    Eigen::VectorXd y(3 + 4 + 2 * model.njoints() + 6);
+    y << plant.state().r0, plant.state().q0.coeffs(), plant.state().phi, plant.state().zeta;
+    return y;
+  };
+  const Eigen::VectorXd reference = run(0.4 / 4096);
+  double previous = 0.0;
+  for (const double h : {0.4 / 64, 0.4 / 128, 0.4 / 256}) {
+    const double error = (run(h) - reference).norm();
+    if (previous > 0.0) {
+      EXPECT_GT(previous / error, 14.0) << "h = " << h;
+      EXPECT_LT(previous / error, 20.0) << "h = " << h;
+    }
+    previous = error;
+  }
 }
 
 }  // namespace

@@ -20,14 +20,18 @@ Model one_joint_model(double torque_limit = 3.8, double speed_limit = 6.5) {
   return model;
 }
 
-// a pure inertia under the servo: the torque of each step is held over it, so the rate update
-// is exact; `load` is an external torque on the joint
+// a pure inertia under the servo, by forward Euler on the rate and the servo's integral (small
+// steps); `load` is an external torque on the joint
 struct Inertia {
   double J;
   double rate = 0.0;
   void step(JointServos& servo, double h, double load = 0.0) {
-    const double tau = servo.torques(Eigen::VectorXd::Constant(1, rate), h)[0];
-    rate += (tau + load) / J * h;
+    const Eigen::VectorXd phi_dot = Eigen::VectorXd::Constant(1, rate);
+    Eigen::VectorXd tau(1), z_dot(1);
+    servo.law(phi_dot, servo.integral(), tau, z_dot);
+    EXPECT_EQ(servo.torques(phi_dot)[0], tau[0]);  // the recorded output is the law's
+    rate += (tau[0] + load) / J * h;
+    servo.integral() += h * z_dot;
   }
 };
 
@@ -126,25 +130,60 @@ TEST(JointServos, TorqueModeClampsToTheLimit) {
   const Eigen::VectorXd rate = Eigen::VectorXd::Constant(1, 2.0);  // ignored in torque mode
   servo.set_torque_commands(Eigen::VectorXd::Constant(1, 10.0));
   EXPECT_EQ(servo.mode(), JointServos::Mode::kTorque);
-  EXPECT_EQ(servo.torques(rate, 1e-3)[0], 3.8);
+  EXPECT_EQ(servo.torques(rate)[0], 3.8);
   EXPECT_TRUE(servo.saturated()[0]);
   servo.set_torque_commands(Eigen::VectorXd::Constant(1, -10.0));
-  EXPECT_EQ(servo.torques(rate, 1e-3)[0], -3.8);
+  EXPECT_EQ(servo.torques(rate)[0], -3.8);
   servo.set_torque_commands(Eigen::VectorXd::Constant(1, 1.25));
-  EXPECT_EQ(servo.torques(rate, 1e-3)[0], 1.25);
+  EXPECT_EQ(servo.torques(rate)[0], 1.25);
   EXPECT_FALSE(servo.saturated()[0]);
   // back to velocity mode: a fresh loop
   servo.set_velocity_commands(Eigen::VectorXd::Zero(1));
   EXPECT_EQ(servo.mode(), JointServos::Mode::kVelocity);
-  EXPECT_NEAR(servo.torques(Eigen::VectorXd::Zero(1), 1e-3)[0], 0.0, 1e-15);
+  EXPECT_NEAR(servo.torques(Eigen::VectorXd::Zero(1))[0], 0.0, 1e-15);
+}
+
+TEST(JointServos, IntegralTracksTheLimitWhileClampedAndIsContinuous) {
+  JointServos servo(one_joint_model(), ActuatorSettings{}, Eigen::VectorXd::Constant(1, 0.05));
+  servo.set_velocity_commands(Eigen::VectorXd::Constant(1, 1.0));
+  const double kp = servo.kp()[0], ki = servo.ki()[0];
+  Eigen::VectorXd tau(1), z_dot(1);
+  const Eigen::VectorXd rate = Eigen::VectorXd::Constant(1, 0.25);  // error 0.75 rad/s
+  // unsaturated: ż is the rate error, and τ = K_p e + K_i z
+  servo.law(rate, Eigen::VectorXd::Constant(1, 0.01), tau, z_dot);
+  EXPECT_EQ(z_dot[0], 0.75);
+  EXPECT_NEAR(tau[0], kp * 0.75 + ki * 0.01, 1e-14);
+  // clamped: the integral relaxes towards the limit, ż = (limit − K_i z)/K_p, whatever the error
+  servo.law(rate, Eigen::VectorXd::Constant(1, 10.0), tau, z_dot);
+  EXPECT_EQ(tau[0], 3.8);
+  EXPECT_NEAR(z_dot[0], (3.8 - ki * 10.0) / kp, 1e-12);
+  EXPECT_LT(z_dot[0], 0.0);
+  servo.law(rate, Eigen::VectorXd::Constant(1, -10.0), tau, z_dot);
+  EXPECT_EQ(tau[0], -3.8);
+  EXPECT_NEAR(z_dot[0], (-3.8 + ki * 10.0) / kp, 1e-12);
+  // no jump where the clamp begins: a fixed-step integrator sees a continuous right-hand side
+  const double z_edge = (3.8 - kp * 0.75) / ki;
+  Eigen::VectorXd below(1), above(1);
+  servo.law(rate, Eigen::VectorXd::Constant(1, z_edge - 1e-9), tau, below);
+  servo.law(rate, Eigen::VectorXd::Constant(1, z_edge + 1e-9), tau, above);
+  EXPECT_NEAR(below[0], above[0], 1e-6);
+  // the recorded torques read the integral without moving it
+  servo.integral()[0] = 0.2;
+  servo.torques(rate);
+  EXPECT_EQ(servo.integral()[0], 0.2);
+  // torque mode: no integral action
+  servo.set_torque_commands(Eigen::VectorXd::Constant(1, 1.0));
+  servo.law(rate, Eigen::VectorXd::Constant(1, 0.3), tau, z_dot);
+  EXPECT_EQ(tau[0], 1.0);
+  EXPECT_EQ(z_dot[0], 0.0);
 }
 
 TEST(JointServos, PreloadHoldsATorqueAtZeroError) {
   JointServos servo(one_joint_model(), ActuatorSettings{}, Eigen::VectorXd::Constant(1, 0.05));
   servo.preload(Eigen::VectorXd::Constant(1, -0.7));
-  EXPECT_NEAR(servo.torques(Eigen::VectorXd::Zero(1), 1e-3)[0], -0.7, 1e-14);
+  EXPECT_NEAR(servo.torques(Eigen::VectorXd::Zero(1))[0], -0.7, 1e-14);
   servo.preload(Eigen::VectorXd::Constant(1, 50.0));  // clamped to the limit
-  EXPECT_NEAR(servo.torques(Eigen::VectorXd::Zero(1), 1e-3)[0], 3.8, 1e-14);
+  EXPECT_NEAR(servo.torques(Eigen::VectorXd::Zero(1))[0], 3.8, 1e-14);
 }
 
 }  // namespace

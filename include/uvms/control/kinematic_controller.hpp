@@ -38,7 +38,7 @@ class KinematicController : public Controller {
   Data data_;
   State state_;  // the vehicle at its desired pose
   ControllerSettings settings_;
-  const TipTrajectory& trajectory_;
+  TipTrajectory trajectory_;  // a copy: the caller's may not outlive the controller
   Vec3 base_position_d_;
   Mat3 R_d_;
   ThrusterAllocation allocation_;

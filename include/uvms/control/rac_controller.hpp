@@ -63,7 +63,7 @@ class RacController : public Controller {
   Data data_;
   State state_;
   ControllerSettings settings_;
-  const TipTrajectory& trajectory_;
+  TipTrajectory trajectory_;  // a copy: the caller's may not outlive the controller
   Vec3 base_position_d_, base_rpy_d_;
   ThrusterAllocation allocation_;
   int ntask_;

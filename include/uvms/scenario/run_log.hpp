@@ -14,7 +14,9 @@
 ///   cmd_<joint>_rad_s (velocity mode) or cmd_<joint>_Nm (torque mode), per joint;
 ///   per arm: tip<Arm>_des_{x,y,z}_m, tip<Arm>_{x,y,z}_m, tip<Arm>_err_{x,y,z}_m;
 ///   cond_W;
-///   sat_<thruster> per thruster, sat_<joint> per joint (0 or 1).
+///   sat_<thruster> per thruster (1 if its allocation hit its range this tick, else 0),
+///   sat_<joint> per joint (the fraction of the period before the tick in which its servo was
+///   clamped, 0 … 1).
 /// Errors are desired − actual (the paper's e_x = x_d − x), angles wrapped to (−π, π].
 
 #include <array>

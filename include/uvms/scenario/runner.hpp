@@ -5,7 +5,9 @@
 /// applied a computation delay d after their sample; sensors sample at their own rates.
 
 #include <functional>
+#include <memory>
 
+#include "uvms/control/controller.hpp"
 #include "uvms/scenario/run_log.hpp"
 #include "uvms/scenario/scenario.hpp"
 
@@ -14,8 +16,18 @@ namespace uvms {
 /// Called now and then with the simulated time, s (for progress reports).
 using ProgressFn = std::function<void(double t)>;
 
+/// The scenario's controller (RAC or the kinematic baseline) with its tip trajectory from the
+/// initial state.
+std::unique_ptr<Controller> make_controller(const Scenario& scenario);
+
 /// Runs the scenario and returns its log: one row per controller tick, with the plant's true
 /// state (errors are desired minus true).
 RunLog run_scenario(const Scenario& scenario, const ProgressFn& progress = {});
+
+/// The same loop with `controller` in place of the scenario's (e.g. a CommandRecorder around
+/// one, or a CommandReplay); the scenario's controller settings still give the period, the
+/// delay and the log's joint-command unit.
+RunLog run_scenario(const Scenario& scenario, Controller& controller,
+                    const ProgressFn& progress = {});
 
 }  // namespace uvms

@@ -45,7 +45,7 @@ struct Scenario {
 
   TrajectorySettings trajectory;
   double duration = 40.0;  ///< s
-  double step = 1e-3;      ///< h, integration step, s
+  double step = 2.5e-3;    ///< h, integration step, s (bench/README.md, "Step study")
   ControllerSettings controller;
   ActuatorSettings actuators;
   SensorSettings sensors;

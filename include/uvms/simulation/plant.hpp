@@ -2,8 +2,10 @@
 /// \file
 /// The plant (design §0, §5, §6): the hydrodynamic multibody simulation of eq. 1-15 with its
 /// thrusters, joint servos and sensors. It owns its own Model copy (the controller has another),
-/// its Data and State, and advances them by fixed RK4 steps with the actuator outputs held over
-/// each step.
+/// its Data and State, and advances them by fixed RK4 steps. The actuators act at every RK4
+/// stage: the thrusts (held voltages, through the lag) turn with the vehicle, the servo law
+/// reads the stage's joint rates, and the servos' integrals are states integrated with the
+/// mechanics, so that the step keeps RK4's order wherever the dynamics are smooth.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -20,7 +22,7 @@
 
 namespace uvms {
 
-class Plant {
+class Plant : private StageInputs {
  public:
   /// Copies the model with its water current set to `current` (Σ_I, m/s) and starts at
   /// `initial` at time 0. The servo gains use the joint inertias M(6+j, 6+j) at the initial
@@ -32,9 +34,10 @@ class Plant {
   Plant(const Model& model, const ActuatorSettings& actuators, const SensorSettings& sensors,
         const State& initial, const Vec3& current, std::uint64_t seed);
 
-  /// One step of length h: u_0 from the present thrusts at the present attitude and the joint
-  /// torques from the servos at the present joint rates, both held over the step; RK4; the
-  /// thrust lag and the time advance; then the sensors sample the new state. Allocates nothing.
+  /// One step of length h: RK4 with the actuators evaluated at each stage (the servo outputs
+  /// at the start of the step are recorded for JointServos::last_torques() and saturated());
+  /// the thrust lag and the time advance; then the sensors sample the new state. Allocates
+  /// nothing.
   void step(double h);
 
   double time() const { return time_; }  ///< s
@@ -46,11 +49,16 @@ class Plant {
   JointServos& servos() { return servos_; }
   const JointServos& servos() const { return servos_; }
   const Sensors& sensors() const { return sensors_; }
-  /// The input u = [f_0; τ_0; τ_m] of the last step (Σ_I, τ_0 about r_0), nv; zero before the
-  /// first step.
+  /// The input u = [f_0; τ_0; τ_m] at the start of the last step (Σ_I, τ_0 about r_0), nv;
+  /// zero before the first step.
   const Eigen::VectorXd& applied_input() const { return u_; }
 
  private:
+  // the actuators at an RK4 stage: thrust at the stage's attitude, servo law at its joint rates
+  // and integrals (aux)
+  void evaluate(double dt, const State& stage, const Eigen::VectorXd& aux, Eigen::VectorXd& u,
+                Eigen::VectorXd& aux_dot) override;
+
   Model model_;
   Data data_;
   State state_;

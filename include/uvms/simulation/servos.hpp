@@ -9,9 +9,14 @@
 ///   e = φ̇_cmd − φ̇,  τ = K_p e + K_i ∫ e dt,
 ///   K_p = 2π f_bw J_j,  K_i = 2π f_i K_p  (f_bw = servo_bandwidth_hz, f_i = servo_integral_hz),
 /// so that the proportional loop alone has bandwidth f_bw (J φ̈ = K_p (φ̇_cmd − φ̇)) and the
-/// integral acts below f_i. The integral is forward Euler over the step the torque is held for.
-/// Anti-windup by conditional integration: while the torque is clamped, the integral stops
-/// whenever integrating would drive the torque further into the limit.
+/// integral acts below f_i. The servo is continuous: its law is evaluated at the present rate
+/// and integral, and the integral z = ∫ e dt is a state that the plant integrates with the
+/// mechanics, at every RK4 stage (law(), integral()). Anti-windup by back-calculation
+/// (Åström & Hägglund) with tracking time T_t = K_p/K_i: ż = e + (τ − τ_raw)/K_p, where τ_raw is
+/// the unclamped PI output and τ the clamped one. While clamped, ż = (τ_limit − K_i z)/K_p: the
+/// integral relaxes towards the limit instead of winding up. Unlike conditional integration,
+/// this right-hand side is continuous, so a fixed-step integrator keeps its order through a
+/// saturation (docs/simulation.md, "Step convergence").
 
 #include <Eigen/Core>
 #include <vector>
@@ -48,10 +53,23 @@ class JointServos {
   /// size.
   void preload(const Eigen::Ref<const Eigen::VectorXd>& tau);
 
-  /// The torque to apply over the next step of length h (N m, njoints) for the present joint
-  /// rates φ̇ (rad/s), and advances the velocity loop's integral by that step. Sets saturated().
+  /// The servo law at one instant: the torques τ (N m) for the joint rates φ̇ (rad/s) and the
+  /// integral z (rad), and the integral's rate ż (rad/s): the rate error, corrected by the
+  /// back-calculation while clamped, and 0 in torque mode. Const and allocation-free (the
+  /// plant calls it at every RK4 stage); the sizes are asserted.
+  void law(const Eigen::Ref<const Eigen::VectorXd>& phi_dot,
+           const Eigen::Ref<const Eigen::VectorXd>& z, Eigen::Ref<Eigen::VectorXd> tau,
+           Eigen::Ref<Eigen::VectorXd> z_dot) const;
+
+  /// The torques (N m, njoints) for the present joint rates φ̇ (rad/s) and the present
+  /// integral, recorded for last_torques() and saturated(); the integral does not move.
   /// Allocates nothing; the size of phi_dot is asserted.
-  const Eigen::VectorXd& torques(const Eigen::Ref<const Eigen::VectorXd>& phi_dot, double h);
+  const Eigen::VectorXd& torques(const Eigen::Ref<const Eigen::VectorXd>& phi_dot);
+
+  /// The velocity loop's integral z = ∫ e dt (rad, njoints), a state of the plant: whoever
+  /// integrates the joint motion advances it by ż from law().
+  Eigen::VectorXd& integral() { return integral_; }
+  const Eigen::VectorXd& integral() const { return integral_; }
 
   /// Per joint: whether the last torques() call clamped the torque to ±torque_limit.
   const std::vector<bool>& saturated() const { return saturated_; }

@@ -58,6 +58,11 @@ class ThrusterBank {
   /// attitude R_I0 = ^I R_0: [R Σ d_i F_i; R Σ p_i × d_i F_i], the u_0 = [f_0; τ_0] of eq. 13.
   Vec6 base_wrench(const Mat3& R_I0) const;
 
+  /// The same for the thrusts dt seconds ahead, as the lag moves them towards the curve's
+  /// thrust under the held voltages (exactly; without a lag, the present thrusts): the input
+  /// at a stage inside an integration step. Allocates nothing.
+  Vec6 base_wrench(const Mat3& R_I0, double dt) const;
+
  private:
   std::vector<ThrustCurve> curves_;
   Eigen::Matrix<double, 6, Eigen::Dynamic> matrix_;  // Σ_0, 6 × n
