@@ -65,15 +65,16 @@ namespace {
   bd.v = bd.v_p + detail::lazy_cross(bd.omega, bd.r - bd.p);
 }
 
-// the joint angles' sines and cosines, four at a time
+// the joint angles' sines and cosines, eight at a time (one AVX-512 vector, two AVX ones)
 void joint_sines_cosines(const Model& model, Data& data, const State& state) {
+  using Angles = Eigen::Array<double, 8, 1>;
   const int nj = model.njoints();
-  for (int j0 = 0; j0 < nj; j0 += 4) {
-    Eigen::Array4d phi = Eigen::Array4d::Zero(), s, c;
-    for (int k = 0; k < std::min(4, nj - j0); ++k) phi[k] = state.phi[j0 + k];
-    sin_cos<4>(phi, s, c);
-    data.sin_phi.segment<4>(j0) = s.matrix();
-    data.cos_phi.segment<4>(j0) = c.matrix();
+  for (int j0 = 0; j0 < nj; j0 += 8) {
+    Angles phi = Angles::Zero(), s, c;
+    for (int k = 0; k < std::min(8, nj - j0); ++k) phi[k] = state.phi[j0 + k];
+    sin_cos<8>(phi, s, c);
+    data.sin_phi.segment<8>(j0) = s.matrix();
+    data.cos_phi.segment<8>(j0) = c.matrix();
   }
 }
 

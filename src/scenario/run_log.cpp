@@ -3,6 +3,7 @@
 #include "uvms/scenario/run_log.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -178,14 +179,20 @@ int RunLog::column(std::string_view name) const {
 void RunLog::write_csv(std::ostream& out) const {
   for (int c = 0; c < columns(); ++c) out << (c ? "," : "") << names_[c];
   out << '\n';
+  // each value in the shortest form that reads back to the same double (std::to_chars: exact,
+  // and several times faster than printf's %.17g)
+  std::string line;
   char buf[40];
   for (int r = 0; r < rows_; ++r) {
     const double* v = row(r);
+    line.clear();
     for (int c = 0; c < columns(); ++c) {
-      const int len = std::snprintf(buf, sizeof buf, c ? ",%.17g" : "%.17g", v[c]);
-      out.write(buf, len);
+      if (c) line += ',';
+      const std::to_chars_result res = std::to_chars(buf, buf + sizeof buf, v[c]);
+      line.append(buf, res.ptr);
     }
-    out << '\n';
+    line += '\n';
+    out.write(line.data(), static_cast<std::streamsize>(line.size()));
   }
 }
 

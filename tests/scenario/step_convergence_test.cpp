@@ -20,21 +20,20 @@ namespace {
 constexpr double kTolerance = 1e-5;  // m
 
 struct Difference {
-  double max = 0.0;  // m, over every tick, arm and axis
+  double max = 0.0;  // m, over every tick and arm
   double t = 0.0;    // s, where it occurs
 };
 
-// the largest end-tip position difference between two logs of the same ticks
+// the largest distance between the end-tips of two logs of the same ticks
 Difference tip_difference(const RunLog& a, const RunLog& b) {
   EXPECT_EQ(a.rows(), b.rows());
   Difference d;
   for (int r = 0; r < std::min(a.rows(), b.rows()); ++r) {
     EXPECT_NEAR(a(r, a.layout().t), b(r, b.layout().t), 1e-9);  // n h, rounded
     for (const int c : a.layout().tip) {
-      for (int i = 0; i < 3; ++i) {
-        const double e = std::abs(a(r, c + i) - b(r, c + i));
-        if (e > d.max) d = {e, a(r, a.layout().t)};
-      }
+      double e2 = 0.0;
+      for (int i = 0; i < 3; ++i) e2 += std::pow(a(r, c + i) - b(r, c + i), 2);
+      if (std::sqrt(e2) > d.max) d = {std::sqrt(e2), a(r, a.layout().t)};
     }
   }
   return d;

@@ -87,7 +87,7 @@ struct Data {
   // end-tips (forward_kinematics), one per arm
   std::vector<Vec3> tip_position;  ///< p_e in Σ_I, m
   std::vector<Mat3> tip_R;         ///< end-tip attitude ^I R_e (the last link's frame)
-  /// sin φ and cos φ of the joint angles (forward_kinematics), padded to a multiple of four
+  /// sin φ and cos φ of the joint angles (forward_kinematics), padded to a multiple of eight
   Eigen::VectorXd sin_phi, cos_phi;
 
   // dynamics (eq. 13)
