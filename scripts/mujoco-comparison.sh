@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Reproduces every figure of bench/README.md's "MuJoCo comparison": the machine and compiler, the
 # cross-check's largest relative errors, the side-by-side benchmark against MuJoCo, the
-# whole-process time of a 40 s closed-loop case 1 run, and the step convergence study.
+# whole-process time of a 40 s closed-loop case 1 run, and the integration-step study.
 # Usage: scripts/mujoco-comparison.sh   (UVMS_BUILD_DIR selects the build directory, default build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 build_dir=${UVMS_BUILD_DIR:-build}
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DUVMS_WITH_MUJOCO=ON >/dev/null
-cmake --build "$build_dir" -j"$(nproc)" --target uvms_app uvms_tests uvms_mujoco_tests uvms_mujoco_bench
+cmake --build "$build_dir" -j"$(nproc)" --target uvms_app uvms_tests uvms_mujoco_tests uvms_mujoco_bench \
+  uvms_step_study
 
 echo "== machine"
 lscpu | grep -E '^(Model name|CPU\(s\)|Thread\(s\) per core|Core\(s\) per socket):'
@@ -32,5 +33,7 @@ else
     "$build_dir"/uvms run case1 --quiet --out "$out" >/dev/null; done
 fi
 
-echo "== step convergence: case 1's end-tips, h = 1 ms against h = 0.1 ms"
-"$build_dir"/tests/uvms_tests --gtest_filter='StepConvergence.*' | grep -E '^\[ step|OK|FAILED|Failure|actual'
+echo "== step study: end-tips against a 10x finer step, closed loop and replayed"
+"$build_dir"/bench/uvms_step_study case1
+"$build_dir"/bench/uvms_step_study case2 --steps 0.001,0.0025,0.005,0.01
+"$build_dir"/tests/uvms_tests --gtest_filter='*DefaultStep*' | grep -E '^\[ step|OK|FAILED|Failure'
