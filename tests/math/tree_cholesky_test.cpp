@@ -31,28 +31,42 @@ std::vector<int> random_tree(int n, std::mt19937& rng) {
   return parent;
 }
 
+// factorizes M by the tree's LᵀDL and checks it against Eigen's dense Cholesky: the solution for
+// a random right-hand side, Lᵀ D L = M with no fill-in, and every entry outside the pattern left
+// untouched
+void expect_factor_matches_dense(const std::vector<int>& parent, const Eigen::MatrixXd& M,
+                                 std::mt19937& rng) {
+  const int n = static_cast<int>(parent.size());
+  const TreeSparsity tree(parent);
+  Eigen::MatrixXd LD = M;
+  ASSERT_TRUE(tree_ldlt_factor(tree, LD));
+  Eigen::VectorXd b(n);
+  for (int k = 0; k < n; ++k) b[k] = std::uniform_real_distribution<double>(-1.0, 1.0)(rng);
+  Eigen::VectorXd x = b;
+  tree_ldlt_solve(tree, LD, x);
+  const Eigen::VectorXd x_dense = M.llt().solve(b);
+  EXPECT_LT((x - x_dense).norm(), 1e-10 * x_dense.norm()) << "n = " << n;
+  Eigen::MatrixXd L = Eigen::MatrixXd::Identity(n, n);
+  Eigen::VectorXd d(n);
+  for (int k = 0; k < n; ++k) {
+    d[k] = LD(k, k);
+    for (int i = parent[k]; i >= 0; i = parent[i]) L(k, i) = LD(k, i);
+  }
+  EXPECT_LT((L.transpose() * d.asDiagonal() * L - M).norm(), 1e-12 * M.norm()) << "n = " << n;
+  for (int k = 0; k < n; ++k) {
+    for (int i = 0; i < n; ++i) {
+      bool ancestor = i == k;
+      for (int a = parent[k]; a >= 0; a = parent[a]) ancestor = ancestor || a == i;
+      if (!ancestor) EXPECT_EQ(LD(k, i), M(k, i)) << "entry " << k << ", " << i;
+    }
+  }
+}
+
 TEST(TreeLdlt, SolvesLikeDenseCholeskyOnRandomTrees) {
   std::mt19937 rng(40);
   for (int trial = 0; trial < 200; ++trial) {
-    const int n = 1 + trial % 20;
-    const std::vector<int> parent = random_tree(n, rng);
-    const TreeSparsity tree(parent);
-    const Eigen::MatrixXd M = random_tree_matrix(parent, rng);
-    Eigen::MatrixXd LD = M;
-    ASSERT_TRUE(tree_ldlt_factor(tree, LD));
-    const Eigen::VectorXd b = Eigen::VectorXd::Random(n);
-    Eigen::VectorXd x = b;
-    tree_ldlt_solve(tree, LD, x);
-    const Eigen::VectorXd x_dense = M.llt().solve(b);
-    EXPECT_LT((x - x_dense).norm(), 1e-10 * x_dense.norm()) << "n = " << n;
-    // and the factor reproduces M with no fill-in: Lᵀ D L = M
-    Eigen::MatrixXd L = Eigen::MatrixXd::Identity(n, n);
-    Eigen::VectorXd d(n);
-    for (int k = 0; k < n; ++k) {
-      d[k] = LD(k, k);
-      for (int i = parent[k]; i >= 0; i = parent[i]) L(k, i) = LD(k, i);
-    }
-    EXPECT_LT((L.transpose() * d.asDiagonal() * L - M).norm(), 1e-12 * M.norm());
+    const std::vector<int> parent = random_tree(1 + trial % 20, rng);
+    expect_factor_matches_dense(parent, random_tree_matrix(parent, rng), rng);
   }
 }
 
@@ -68,35 +82,9 @@ std::vector<int> random_vehicle_tree(int n, std::mt19937& rng) {
 TEST(TreeLdlt, SolvesLikeDenseCholeskyOnVehicleTrees) {
   std::mt19937 rng(41);
   for (int trial = 0; trial < 200; ++trial) {
-    const int n = 6 + trial % 16;
-    const std::vector<int> parent = random_vehicle_tree(n, rng);
-    const TreeSparsity tree(parent);
-    ASSERT_TRUE(tree.root_block);
-    const Eigen::MatrixXd M = random_tree_matrix(parent, rng);
-    Eigen::MatrixXd LD = M;
-    ASSERT_TRUE(tree_ldlt_factor(tree, LD));
-    Eigen::VectorXd b(n);
-    for (int k = 0; k < n; ++k) b[k] = std::uniform_real_distribution<double>(-1.0, 1.0)(rng);
-    Eigen::VectorXd x = b;
-    tree_ldlt_solve(tree, LD, x);
-    const Eigen::VectorXd x_dense = M.llt().solve(b);
-    EXPECT_LT((x - x_dense).norm(), 1e-10 * x_dense.norm()) << "n = " << n;
-    // the same factor as the entry-by-entry elimination of any tree, with no fill-in, and only
-    // the pattern's entries touched
-    Eigen::MatrixXd L = Eigen::MatrixXd::Identity(n, n);
-    Eigen::VectorXd d(n);
-    for (int k = 0; k < n; ++k) {
-      d[k] = LD(k, k);
-      for (int i = parent[k]; i >= 0; i = parent[i]) L(k, i) = LD(k, i);
-    }
-    EXPECT_LT((L.transpose() * d.asDiagonal() * L - M).norm(), 1e-12 * M.norm());
-    for (int k = 0; k < n; ++k) {
-      for (int i = 0; i < n; ++i) {
-        bool ancestor = i == k;
-        for (int a = parent[k]; a >= 0; a = parent[a]) ancestor = ancestor || a == i;
-        if (!ancestor) EXPECT_EQ(LD(k, i), M(k, i)) << "entry " << k << ", " << i;
-      }
-    }
+    const std::vector<int> parent = random_vehicle_tree(6 + trial % 16, rng);
+    ASSERT_TRUE(TreeSparsity(parent).root_block);
+    expect_factor_matches_dense(parent, random_tree_matrix(parent, rng), rng);
   }
 }
 
