@@ -2,11 +2,7 @@
 // Run: build/bench/uvms_bench (see bench/README.md).
 #include <benchmark/benchmark.h>
 
-#include <fstream>
-#include <random>
-#include <string>
-#include <vector>
-
+#include "plant_fixture.hpp"
 #include "uvms/dynamics/forward_dynamics.hpp"
 #include "uvms/dynamics/inverse_dynamics.hpp"
 #include "uvms/dynamics/mass_matrix.hpp"
@@ -19,30 +15,8 @@
 
 namespace {
 
-// 64 random states of the default robot, cycled so that no result can be cached
-struct Fixture {
-  uvms::Model model = uvms::default_model();
-  uvms::Data data{model};
-  uvms::Rk4Workspace work{model};
-  std::vector<uvms::State> states;
-  std::vector<Eigen::VectorXd> inputs;
-
-  Fixture() {
-    std::mt19937 rng(42);
-    std::uniform_real_distribution<double> U(-1.0, 1.0);
-    for (int n = 0; n < 64; ++n) {
-      uvms::State s(model);
-      s.r0 = 0.5 * uvms::Vec3(U(rng), U(rng), U(rng));
-      s.q0 = Eigen::Quaterniond(1.0, 0.2 * U(rng), 0.2 * U(rng), 0.2 * U(rng)).normalized();
-      for (int j = 0; j < model.njoints(); ++j) s.phi[j] = 3.0 * U(rng);
-      for (int k = 0; k < model.nv(); ++k) s.zeta[k] = (k < 6 ? 0.2 : 1.0) * U(rng);
-      states.push_back(s);
-      Eigen::VectorXd u(model.nv());
-      for (int k = 0; k < model.nv(); ++k) u[k] = (k < 6 ? 10.0 : 1.0) * U(rng);
-      inputs.push_back(u);
-    }
-  }
-};
+using Fixture = uvms::bench::PlantFixture;
+using uvms::bench::kStates;
 
 Fixture& fixture() {
   static Fixture f;
@@ -55,7 +29,7 @@ void BM_InverseDynamics(benchmark::State& st) {
   size_t n = 0;
   for (auto _ : st) {
     benchmark::DoNotOptimize(
-        uvms::inverse_dynamics(f.model, f.data, f.states[n++ % 64], zeta_dot).data());
+        uvms::inverse_dynamics(f.model, f.data, f.states[n++ % kStates], zeta_dot).data());
     benchmark::ClobberMemory();
   }
 }
@@ -66,7 +40,7 @@ void BM_MassMatrix(benchmark::State& st) {
   Fixture& f = fixture();
   size_t n = 0;
   for (auto _ : st) {
-    uvms::forward_kinematics(f.model, f.data, f.states[n++ % 64]);
+    uvms::forward_kinematics(f.model, f.data, f.states[n++ % kStates]);
     uvms::body_inertias(f.model, f.data);
     benchmark::DoNotOptimize(uvms::mass_matrix(f.model, f.data).data());
     benchmark::ClobberMemory();
@@ -76,13 +50,7 @@ BENCHMARK(BM_MassMatrix);
 
 void BM_ForwardDynamics(benchmark::State& st) {
   Fixture& f = fixture();
-  size_t n = 0;
-  for (auto _ : st) {
-    const size_t k = n++ % 64;
-    benchmark::DoNotOptimize(
-        uvms::forward_dynamics(f.model, f.data, f.states[k], f.inputs[k]).data());
-    benchmark::ClobberMemory();
-  }
+  uvms::bench::time_forward_dynamics(st, f, f.model);
 }
 BENCHMARK(BM_ForwardDynamics);
 
@@ -90,29 +58,11 @@ void BM_ForwardDynamicsNoDrag(benchmark::State& st) {
   Fixture& f = fixture();
   uvms::Model model = f.model;
   model.effects.drag = false;
-  size_t n = 0;
-  for (auto _ : st) {
-    const size_t k = n++ % 64;
-    benchmark::DoNotOptimize(
-        uvms::forward_dynamics(model, f.data, f.states[k], f.inputs[k]).data());
-    benchmark::ClobberMemory();
-  }
+  uvms::bench::time_forward_dynamics(st, f, model);
 }
 BENCHMARK(BM_ForwardDynamicsNoDrag);
 
-void BM_Rk4Step(benchmark::State& st) {
-  Fixture& f = fixture();
-  uvms::State s(f.model);
-  size_t n = 0;
-  for (auto _ : st) {
-    // start each step from a stored state (a copy into preallocated storage, a few ns)
-    const size_t k = n++ % 64;
-    s = f.states[k];
-    uvms::rk4_step(f.model, f.data, f.work, s, f.inputs[k], 1e-3);
-    benchmark::DoNotOptimize(s.zeta.data());
-    benchmark::ClobberMemory();
-  }
-}
+void BM_Rk4Step(benchmark::State& st) { uvms::bench::time_rk4_step(st, fixture(), 1e-3); }
 BENCHMARK(BM_Rk4Step);
 
 // the stages of forward dynamics, to show where its time goes
@@ -120,7 +70,7 @@ void BM_StageKinematics(benchmark::State& st) {
   Fixture& f = fixture();
   size_t n = 0;
   for (auto _ : st) {
-    const uvms::State& s = f.states[n++ % 64];
+    const uvms::State& s = f.states[n++ % kStates];
     uvms::forward_kinematics(f.model, f.data, s);
     uvms::forward_velocities(f.model, f.data, s);
     benchmark::ClobberMemory();
@@ -148,7 +98,7 @@ void BM_StageExternalForces(benchmark::State& st) {
   }
   size_t n = 0;
   for (auto _ : st) {
-    uvms::external_forces(f.model, prepared[n++ % 64]);
+    uvms::external_forces(f.model, prepared[n++ % kStates]);
     benchmark::ClobberMemory();
   }
 }
@@ -199,23 +149,8 @@ BENCHMARK(BM_StageCholeskySolve);
 
 }  // namespace
 
-// the CPU's model name (Linux), for the context printed with the numbers
-std::string cpu_model() {
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  for (std::string line; std::getline(cpuinfo, line);) {
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  }
-  return "unknown";
-}
-
 int main(int argc, char** argv) {
-  benchmark::AddCustomContext("cpu", cpu_model());
-  benchmark::AddCustomContext("compiler", __VERSION__);
-#ifdef NDEBUG
-  benchmark::AddCustomContext("build", "optimized (NDEBUG)");
-#else
-  benchmark::AddCustomContext("build", "debug (assertions on)");
-#endif
+  uvms::bench::add_context();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

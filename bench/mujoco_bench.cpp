@@ -2,9 +2,9 @@
 // Ours: forward dynamics and one RK4 step (h = 1 ms) with full hydrodynamics (added mass, strip
 // and box drag, gravity, buoyancy). MuJoCo: mj_forward and mj_step (RK4, h = 1 ms), with its fluid
 // model off (rigid bodies and gravity only) and on (the ellipsoid model on the box and cylinders,
-// density 1000, viscosity 0). The same 64 random states and inputs as bench/dynamics_bench.cpp,
-// cycled. A summary with the ratios follows the table. Run: build/bench/uvms_mujoco_bench (see
-// bench/README.md, "MuJoCo comparison").
+// density 1000, viscosity 0). The same 64 random states and inputs as bench/dynamics_bench.cpp
+// (plant_fixture.hpp), cycled. A summary with the ratios follows the table. Run:
+// build/bench/uvms_mujoco_bench (see bench/README.md, "MuJoCo comparison").
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 #include <unistd.h>
@@ -14,11 +14,11 @@
 #include <cstring>
 #include <map>
 #include <memory>
-#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "plant_fixture.hpp"
 #include "uvms/dynamics/forward_dynamics.hpp"
 #include "uvms/io/mjcf_export.hpp"
 #include "uvms/io/model_io.hpp"
@@ -26,7 +26,7 @@
 
 namespace {
 
-constexpr int kStates = 64;
+using uvms::bench::kStates;
 constexpr double kStep = 1e-3;  // s
 
 // MJCF text → mjModel through MuJoCo's virtual file system; throws with MuJoCo's message
@@ -62,29 +62,11 @@ struct MujocoRobot {
   }
 };
 
-// 64 random states of the default robot, generated exactly as in bench/dynamics_bench.cpp
-struct Fixture {
-  uvms::Model model = uvms::default_model();
-  uvms::Data data{model};
-  uvms::Rk4Workspace work{model};
-  std::vector<uvms::State> states;
-  std::vector<Eigen::VectorXd> inputs;
+// the plant fixture (bench/plant_fixture.hpp), with the same states in MuJoCo's coordinates
+struct Fixture : uvms::bench::PlantFixture {
   MujocoRobot mj[2];  // fluid off, on
 
   Fixture() {
-    std::mt19937 rng(42);
-    std::uniform_real_distribution<double> U(-1.0, 1.0);
-    for (int n = 0; n < kStates; ++n) {
-      uvms::State s(model);
-      s.r0 = 0.5 * uvms::Vec3(U(rng), U(rng), U(rng));
-      s.q0 = Eigen::Quaterniond(1.0, 0.2 * U(rng), 0.2 * U(rng), 0.2 * U(rng)).normalized();
-      for (int j = 0; j < model.njoints(); ++j) s.phi[j] = 3.0 * U(rng);
-      for (int k = 0; k < model.nv(); ++k) s.zeta[k] = (k < 6 ? 0.2 : 1.0) * U(rng);
-      states.push_back(s);
-      Eigen::VectorXd u(model.nv());
-      for (int k = 0; k < model.nv(); ++k) u[k] = (k < 6 ? 10.0 : 1.0) * U(rng);
-      inputs.push_back(u);
-    }
     for (int fluid = 0; fluid < 2; ++fluid) {
       uvms::MjcfOptions options;
       options.fluid = fluid == 1;
@@ -119,28 +101,11 @@ Fixture& fixture() {
 
 void BM_Uvms_ForwardDynamics(benchmark::State& st) {
   Fixture& f = fixture();
-  size_t n = 0;
-  for (auto _ : st) {
-    const size_t k = n++ % kStates;
-    benchmark::DoNotOptimize(
-        uvms::forward_dynamics(f.model, f.data, f.states[k], f.inputs[k]).data());
-    benchmark::ClobberMemory();
-  }
+  uvms::bench::time_forward_dynamics(st, f, f.model);
 }
 BENCHMARK(BM_Uvms_ForwardDynamics);
 
-void BM_Uvms_Rk4Step(benchmark::State& st) {
-  Fixture& f = fixture();
-  uvms::State s(f.model);
-  size_t n = 0;
-  for (auto _ : st) {
-    const size_t k = n++ % kStates;
-    s = f.states[k];
-    uvms::rk4_step(f.model, f.data, f.work, s, f.inputs[k], kStep);
-    benchmark::DoNotOptimize(s.zeta.data());
-    benchmark::ClobberMemory();
-  }
-}
+void BM_Uvms_Rk4Step(benchmark::State& st) { uvms::bench::time_rk4_step(st, fixture(), kStep); }
 BENCHMARK(BM_Uvms_Rk4Step);
 
 // range(0): MuJoCo's fluid model off (0) or on (1)
@@ -226,12 +191,7 @@ class SummaryReporter : public benchmark::ConsoleReporter {
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::AddCustomContext("compiler", __VERSION__);
-#ifdef NDEBUG
-  benchmark::AddCustomContext("build", "optimized (NDEBUG)");
-#else
-  benchmark::AddCustomContext("build", "debug (assertions on)");
-#endif
+  uvms::bench::add_context();
   benchmark::AddCustomContext("mujoco", mj_versionString());
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
