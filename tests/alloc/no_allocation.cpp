@@ -5,12 +5,12 @@
 
 #include <atomic>
 #include <cstdlib>
-#include <new>
-
 #include <memory>
+#include <new>
 
 #include "test_models.hpp"
 #include "test_util.hpp"
+#include "uvms/control/command_replay.hpp"
 #include "uvms/control/kinematic_controller.hpp"
 #include "uvms/control/rac_controller.hpp"
 #include "uvms/dynamics/forward_dynamics.hpp"
@@ -20,6 +20,7 @@
 #include "uvms/kinematics/kinematics.hpp"
 #include "uvms/momentum/momentum.hpp"
 #include "uvms/scenario/run_log.hpp"
+#include "uvms/scenario/runner.hpp"
 #include "uvms/scenario/scenario.hpp"
 #include "uvms/simulation/integrator.hpp"
 #include "uvms/simulation/plant.hpp"
@@ -177,6 +178,28 @@ TEST(NoAllocation, ControllerUpdateAllocatesNothing) {
     }
     EXPECT_EQ(g_allocations.load() - before, 0) << "variant " << variant;
   }
+}
+
+// replaying recorded commands (the step study's open-loop runs) allocates nothing either
+TEST(NoAllocation, CommandReplayAllocatesNothing) {
+  const Scenario sc = load_scenario("case1");
+  std::unique_ptr<Controller> controller = make_controller(sc);
+  State x0(sc.model);
+  x0.phi = sc.joint_angles;
+  Plant plant(sc.model, sc.actuators, sc.sensors, x0, sc.current, sc.seed);
+  std::vector<ControlCommand> commands;
+  for (int k = 0; k < 20; ++k) {
+    commands.push_back(controller->update(plant.sensors().measurement(), k, 0.05 * k));
+  }
+  CommandReplay replay(commands);
+  const long before = g_allocations.load();
+  for (int k = 0; k < 20; ++k) {
+    const ControlCommand& cmd = replay.update(plant.sensors().measurement(), k, 0.05 * k);
+    plant.thrusters().set_voltages(cmd.voltages);
+    plant.servos().set_velocity_commands(cmd.joint);
+    for (int n = 0; n < 20; ++n) plant.step(2.5e-3);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
 }
 
 }  // namespace
