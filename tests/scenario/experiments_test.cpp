@@ -97,6 +97,35 @@ TEST(Experiment, SameScenarioAndSeedGiveABitIdenticalLog) {
   EXPECT_NE(std::memcmp(a.row(0), c.row(0), sizeof(double) * a.rows() * a.columns()), 0);
 }
 
+// a servo saturation shorter than a period (case 1's joints clamp for a few ms after the command
+// change at t = 2.35 s) is logged as the fraction of the period's steps it lasted, and the
+// summary's saturation time is their sum: a flag sampled at the ticks would report none
+TEST(Experiment, BriefServoSaturationIsLoggedAsAFractionOfThePeriod) {
+  const Scenario sc = load_scenario("case1", {"duration=5"});
+  const RunLog log = run_scenario(sc);
+  const int steps_per_tick = static_cast<int>(std::lround(sc.controller.period / sc.step));
+  double total = 0.0;
+  bool partial = false;
+  for (int j = 0; j < sc.model.njoints(); ++j) {
+    const int c = log.layout().sat_joint + j;
+    double sum = 0.0;
+    for (int r = 0; r < log.rows(); ++r) {
+      const double v = log(r, c);
+      ASSERT_GE(v, 0.0);
+      ASSERT_LE(v, 1.0);
+      // a whole number of steps
+      EXPECT_NEAR(v * steps_per_tick, std::round(v * steps_per_tick), 1e-9);
+      partial = partial || (v > 0.0 && v < 1.0);
+      sum += v;
+    }
+    const RunSummary summary = log.summarize(sc.bands);
+    EXPECT_NEAR(summary.joint_saturation[j].seconds, sum * sc.controller.period, 1e-12);
+    total += sum;
+  }
+  EXPECT_TRUE(partial);
+  EXPECT_GT(total, 0.0);
+}
+
 // the logged joint angles and vehicle pose are the true state: forward kinematics of them gives
 // the logged true end-tips (what `uvms plot` relies on to draw the robot), and the first row
 // holds the scenario's initial angles
