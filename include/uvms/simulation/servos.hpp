@@ -16,7 +16,7 @@
 /// the unclamped PI output and τ the clamped one. While clamped, ż = (τ_limit − K_i z)/K_p: the
 /// integral relaxes towards the limit instead of winding up. Unlike conditional integration,
 /// this right-hand side is continuous, so a fixed-step integrator keeps its order through a
-/// saturation (docs/simulation.md, "Step convergence").
+/// saturation (docs/simulation.md, "Joint servos"; bench/README.md, "Step study").
 
 #include <Eigen/Core>
 #include <vector>
