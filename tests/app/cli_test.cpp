@@ -3,15 +3,12 @@
 // energy identities, and bad input of every kind gives a message naming the file and the key
 // and a non-zero exit.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -33,12 +30,8 @@ constexpr int kExitBadInput = 2;
 constexpr int kNumJoints = 6;  // the default robot: two 3-joint arms
 constexpr int kNv = 6 + kNumJoints;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out, err;
-};
-
 using test::read_file;
+using test::RunResult;
 using test::shell_quote;
 using test::write_file;
 
@@ -123,31 +116,14 @@ class Cli : public ::testing::Test {
 #ifndef UVMS_APP_PATH
     GTEST_SKIP() << "the uvms tool is not built (UVMS_BUILD_APP=OFF)";
 #else
-    std::string pattern = (fs::temp_directory_path() / "uvms_cli_test_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
+    dir_ = test::make_temp_dir("uvms_cli_test");
 #endif
   }
 
-  void TearDown() override {
-    std::error_code ec;
-    if (!dir_.empty()) fs::remove_all(dir_, ec);
-  }
+  void TearDown() override { test::remove_temp_dir(dir_); }
 
   // `uvms ARGS` with stdout and stderr captured
-  RunResult run(const std::string& args) {
-    RunResult r;
-#ifdef UVMS_APP_PATH
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string command = shell_quote(UVMS_APP_PATH) + " " + args + " > " +
-                                shell_quote(out.string()) + " 2> " + shell_quote(err.string());
-    const int status = std::system(command.c_str());
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = read_file(out);
-    r.err = read_file(err);
-#endif
-    return r;
-  }
+  RunResult run(const std::string& args) { return test::run_uvms(dir_, args); }
 
   // `uvms ARGS`, which must succeed and print JSON
   json run_json(const std::string& args) {

@@ -5,8 +5,6 @@
 // without matplotlib each give one clear message and a non-zero exit. The tests need matplotlib
 // (scripts/install-deps.sh installs it): without it they fail with the tool's message.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -33,17 +31,16 @@ constexpr int kExitBadInput = 2;
 // 3 s run are above 90 kB
 constexpr std::uintmax_t kMinFigureBytes = 40000;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out, err;
-};
-
 struct PngInfo {
   bool valid = false;  // PNG signature and an IHDR chunk first
   std::uint32_t width = 0, height = 0;
 };
 
+using test::make_temp_dir;
 using test::read_file;
+using test::remove_temp_dir;
+using test::run_uvms;
+using test::RunResult;
 using test::shell_quote;
 using test::write_file;
 
@@ -67,33 +64,12 @@ PngInfo png_info(const fs::path& path) {
   return info;
 }
 
-// `ENV uvms ARGS` with stdout and stderr captured in `dir`
-RunResult run_uvms(const fs::path& dir, const std::string& args, const std::string& env = "",
-                   const std::string& exe = "") {
-  RunResult r;
-#ifdef UVMS_APP_PATH
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string command = env + " " + shell_quote(exe.empty() ? UVMS_APP_PATH : exe) + " " +
-                              args + " > " + shell_quote(out.string()) + " 2> " +
-                              shell_quote(err.string());
-  const int status = std::system(command.c_str());
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_file(out);
-  r.err = read_file(err);
-#else
-  (void)dir, (void)args, (void)env, (void)exe;
-#endif
-  return r;
-}
-
 // two short runs of case 1, RAC and the kinematic baseline, shared by the tests
 class Plot : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
 #ifdef UVMS_APP_PATH
-    std::string pattern = (fs::temp_directory_path() / "uvms_plot_test_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    suite_dir_ = new fs::path(pattern);
+    suite_dir_ = new fs::path(make_temp_dir("uvms_plot_test"));
     for (const auto& [name, set] : {std::pair<std::string, std::string>{"rac", ""},
                                     { "kinematic",
                                       "controller.type=kinematic" }}) {
@@ -108,8 +84,7 @@ class Plot : public ::testing::Test {
 
   static void TearDownTestSuite() {
     if (suite_dir_ == nullptr) return;
-    std::error_code ec;
-    fs::remove_all(*suite_dir_, ec);
+    remove_temp_dir(*suite_dir_);
     delete suite_dir_;
     suite_dir_ = nullptr;
   }
@@ -119,16 +94,11 @@ class Plot : public ::testing::Test {
     GTEST_SKIP() << "the uvms tool is not built (UVMS_BUILD_APP=OFF)";
 #else
     ASSERT_NE(suite_dir_, nullptr);
-    std::string pattern = (fs::temp_directory_path() / "uvms_plot_case_XXXXXX").string();
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
+    dir_ = make_temp_dir("uvms_plot_case");
 #endif
   }
 
-  void TearDown() override {
-    std::error_code ec;
-    if (!dir_.empty()) fs::remove_all(dir_, ec);
-  }
+  void TearDown() override { remove_temp_dir(dir_); }
 
   RunResult run(const std::string& args, const std::string& env = "") {
     return run_uvms(dir_, args, env);
