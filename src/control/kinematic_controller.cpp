@@ -28,14 +28,11 @@ KinematicController::KinematicController(const Model& plant_model,
       R_d_(rpy_to_matrix(base_rpy)),
       allocation_(model_, dead_band),
       phi_d_(Eigen::VectorXd::Zero(model_.njoints())),
-      phi_d_next_(Eigen::VectorXd::Zero(model_.njoints())) {
+      phi_d_next_(Eigen::VectorXd::Zero(model_.njoints())),
+      cmd_(model_.njoints(), allocation_.nthrusters()) {
   state_.r0 = base_position;
   state_.q0 = Eigen::Quaterniond(R_d_);
   for (const Arm& arm : model_.arms) B_arm_.emplace_back(Eigen::MatrixXd::Zero(6, arm.njoints));
-  cmd_.joint.setZero(model_.njoints());
-  cmd_.voltages.setZero(allocation_.nthrusters());
-  cmd_.thrusts.setZero(allocation_.nthrusters());
-  cmd_.thruster_saturated.assign(allocation_.nthrusters(), 0);
 }
 
 void KinematicController::inverse_kinematics(double t, Eigen::VectorXd& phi) {

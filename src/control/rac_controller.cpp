@@ -37,7 +37,8 @@ RacController::RacController(const Model& plant_model, const ControllerSettings&
       allocation_(model_, dead_band),
       ntask_(6 + 6 * model_.narms()),
       nv_(model_.nv()),
-      svd_(ntask_, nv_, Eigen::ComputeThinU | Eigen::ComputeThinV) {
+      svd_(ntask_, nv_, Eigen::ComputeThinU | Eigen::ComputeThinV),
+      cmd_(model_.njoints(), allocation_.nthrusters()) {
   for (Eigen::VectorXd* v :
        {&x_, &x_d_, &x_d_prev_, &x_d_next_, &e_x_, &e_x_prev_, &nu_, &nu_d_, &nu_d_next_, &rhs_}) {
     v->setZero(ntask_);
@@ -52,11 +53,7 @@ RacController::RacController(const Model& plant_model, const ControllerSettings&
   Ww_.setZero(ntask_, nv_);
   S_blocks_.assign(1 + model_.narms(), Mat3::Identity());
   for (const Arm& arm : model_.arms) B_arm_.emplace_back(Eigen::MatrixXd::Zero(6, arm.njoints));
-  cmd_.joint.setZero(model_.njoints());
   cmd_.joint_torque = settings.rac.joint_mode == RacSettings::JointMode::kTorque;
-  cmd_.voltages.setZero(allocation_.nthrusters());
-  cmd_.thrusts.setZero(allocation_.nthrusters());
-  cmd_.thruster_saturated.assign(allocation_.nthrusters(), 0);
 }
 
 // x(k), ν(k), W(k) and the model quantities at the measured state

@@ -4,6 +4,7 @@
 /// (a Measurement) and commands only actuators (thruster voltages, joint servo commands).
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <vector>
 
 #include "uvms/math/types.hpp"
@@ -20,6 +21,14 @@ struct ControlCommand {
   Vec6 base_wrench = Vec6::Zero();  ///< demanded u_0 = [f_0; τ_0] (Σ_I, τ_0 about r_0), N, N m
   std::vector<char> thruster_saturated;  ///< per thruster: the allocation hit its range
   double cond_W = 0.0;  ///< condition number of the (weighted) W solved this tick (RAC only)
+
+  ControlCommand() = default;
+  /// Zero commands sized for `njoints` joints and `nthrusters` thrusters.
+  ControlCommand(int njoints, int nthrusters)
+      : joint(Eigen::VectorXd::Zero(njoints)),
+        voltages(Eigen::VectorXd::Zero(nthrusters)),
+        thrusts(Eigen::VectorXd::Zero(nthrusters)),
+        thruster_saturated(static_cast<std::size_t>(nthrusters), 0) {}
 };
 
 /// A sampled-data controller.
