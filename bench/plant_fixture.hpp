@@ -22,7 +22,7 @@ inline constexpr int kStates = 64;
 struct PlantFixture {
   Model model = default_model();
   Data data{model};
-  Rk4Workspace work{model};
+  RkWorkspace work{model};
   std::vector<State> states;
   std::vector<Eigen::VectorXd> inputs;
 

@@ -139,7 +139,7 @@ RunLog run_scenario(const Scenario& sc, Controller& controller, const ProgressFn
     }
     // physics up to the next step (the plant samples its sensors at the end of each step)
     if (n < nsteps) {
-      plant.step(h);
+      plant.step(h, sc.integrator);
       const std::vector<bool>& clamped = plant.servos().saturated();
       for (int j = 0; j < sc.model.njoints(); ++j) joint_clamped[j] += clamped[j] ? per_step : 0.0;
     }

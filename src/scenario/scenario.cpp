@@ -58,8 +58,8 @@ constexpr double kWeightTip[6] = {1, 1, 1, 0, 0, 0};
 const std::map<std::string, std::vector<std::string>>& schema() {
   static const std::map<std::string, std::vector<std::string>> maps = {
       {"",
-       {"name", "description", "model", "initial_state", "trajectory", "duration", "step", "seed",
-        "current", "controller", "actuators", "sensors", "bands"}},
+       {"name", "description", "model", "initial_state", "trajectory", "duration", "step",
+        "integrator", "seed", "current", "controller", "actuators", "sensors", "bands"}},
       {"initial_state",
        {"base_position", "base_rpy", "base_rpy_deg", "joint_angles", "joint_angles_deg"}},
       {"trajectory", {"time_law", "start", "duration", "displacement"}},
@@ -535,6 +535,9 @@ Scenario read_scenario(const Reader& r, const Field& root, const std::string& so
   read_trajectory(r, root, s);
   read_optional(r, root, "duration", s.duration, Sign::kPositive);
   read_optional(r, root, "step", s.step, Sign::kPositive);
+  if (auto c = r.find(root, "integrator")) {
+    s.integrator = r.read_choice(*c, {"rk4", "rk6"}) == 0 ? Integrator::rk4 : Integrator::rk6;
+  }
   if (auto c = r.find(root, "seed")) s.seed = r.read_uint64(*c);
   s.current = s.model.environment.current;
   if (auto c = r.find(root, "current")) s.current = r.read_vec3(*c);
@@ -639,6 +642,7 @@ std::string scenario_to_json(const Scenario& s) {
         {"displacement", displacement}}},
       {"duration", s.duration},
       {"step", s.step},
+      {"integrator", std::string(integrator_name(s.integrator))},
       {"seed", s.seed},
       {"current", to_json_list(s.current)},
       {"controller",

@@ -1,4 +1,4 @@
-// Fixed-step RK4 on (r_0, quaternion, φ, ζ), design §3.
+// Fixed-step explicit Runge-Kutta on (r_0, quaternion, φ, ζ), design §3.
 #include "uvms/simulation/integrator.hpp"
 
 #include <cassert>
@@ -7,6 +7,35 @@
 
 namespace uvms {
 namespace {
+
+// An explicit Butcher tableau: stage i is evaluated at y + h Σ_{j<i} a[i][j] k_j, time c[i] h;
+// the step is y + h Σ b[i] k_i.
+struct Tableau {
+  int stages;
+  double a[RkWorkspace::kMaxStages][RkWorkspace::kMaxStages];
+  double b[RkWorkspace::kMaxStages];
+  double c[RkWorkspace::kMaxStages];
+};
+
+constexpr Tableau kRk4 = {4,
+                          {{}, {0.5}, {0.0, 0.5}, {0.0, 0.0, 1.0}},
+                          {1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0},
+                          {0.0, 0.5, 0.5, 1.0}};
+
+// Butcher (1964), the seven-stage method of order six with rational coefficients
+constexpr Tableau kRk6 = {
+    7,
+    {{},
+     {1.0 / 3.0},
+     {0.0, 2.0 / 3.0},
+     {1.0 / 12.0, 1.0 / 3.0, -1.0 / 12.0},
+     {-1.0 / 16.0, 9.0 / 8.0, -3.0 / 16.0, -3.0 / 8.0},
+     {0.0, 9.0 / 8.0, -3.0 / 8.0, -3.0 / 4.0, 1.0 / 2.0},
+     {9.0 / 44.0, -9.0 / 11.0, 63.0 / 44.0, 18.0 / 11.0, 0.0, -16.0 / 11.0}},
+    {11.0 / 120.0, 0.0, 27.0 / 40.0, 27.0 / 40.0, -4.0 / 15.0, -4.0 / 15.0, 11.0 / 120.0},
+    {0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0 / 3.0, 1.0 / 2.0, 1.0 / 2.0, 1.0}};
+
+const Tableau& tableau(Integrator method) { return method == Integrator::rk6 ? kRk6 : kRk4; }
 
 // q̇ = ½ [0; ω] ⊗ q with ω in Σ_I, as Eigen's coefficient order (x, y, z, w)
 Eigen::Vector4d quaternion_rate(const Eigen::Quaterniond& q, const Vec3& omega) {
@@ -29,9 +58,26 @@ class HeldInput final : public StageInputs {
 
 }  // namespace
 
-Rk4Workspace::Rk4Workspace(const Model& model, int naux)
+std::string_view integrator_name(Integrator method) {
+  return method == Integrator::rk6 ? "rk6" : "rk4";
+}
+
+bool parse_integrator(std::string_view name, Integrator& method) {
+  if (name == "rk4") {
+    method = Integrator::rk4;
+  } else if (name == "rk6") {
+    method = Integrator::rk6;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+int integrator_stages(Integrator method) { return tableau(method).stages; }
+
+RkWorkspace::RkWorkspace(const Model& model, int naux)
     : stage(model), aux(Eigen::VectorXd::Zero(naux)) {
-  for (int i = 0; i < 4; ++i) {
+  for (int i = 0; i < kMaxStages; ++i) {
     zeta[i] = Eigen::VectorXd::Zero(model.nv());
     zeta_dot[i] = Eigen::VectorXd::Zero(model.nv());
     u[i] = Eigen::VectorXd::Zero(model.nv());
@@ -40,58 +86,56 @@ Rk4Workspace::Rk4Workspace(const Model& model, int naux)
   }
 }
 
-void rk4_step(const Model& model, Data& data, Rk4Workspace& work, State& state,
-              const Eigen::Ref<const Eigen::VectorXd>& u, double h) {
+void rk_step(Integrator method, const Model& model, Data& data, RkWorkspace& work, State& state,
+             const Eigen::Ref<const Eigen::VectorXd>& u, double h) {
   HeldInput held(u);
   Eigen::VectorXd none;  // no auxiliary states (an empty vector allocates nothing)
-  rk4_step(model, data, work, state, none, held, h);
+  rk_step(method, model, data, work, state, none, held, h);
 }
 
-void rk4_step(const Model& model, Data& data, Rk4Workspace& work, State& state,
-              Eigen::VectorXd& aux, StageInputs& inputs, double h) {
+void rk_step(Integrator method, const Model& model, Data& data, RkWorkspace& work, State& state,
+             Eigen::VectorXd& aux, StageInputs& inputs, double h) {
   assert(aux.size() == work.aux.size());
+  const Tableau& t = tableau(method);
   const int nj = model.njoints();
+  const bool has_aux = aux.size() > 0;
   State& s = work.stage;
-  constexpr double kStageFraction[4] = {0.0, 0.5, 0.5, 1.0};
-  for (int i = 0; i < 4; ++i) {
-    // stage state: y + c h k_{i−1}
+  for (int i = 0; i < t.stages; ++i) {
+    // stage state: y + h Σ a_ij k_j
     // the quaternion's stage value stays unnormalized in its own (linear) rate, which keeps the
-    // fourth order; the dynamics see it normalized
-    const double ch = kStageFraction[i] * h;
-    Eigen::Quaterniond q_stage;
-    if (i == 0) {
-      s.r0 = state.r0;
-      q_stage = state.q0;
-      s.phi = state.phi;
-      s.zeta = state.zeta;
-      work.aux = aux;
-    } else {
-      s.r0 = state.r0 + ch * work.zeta[i - 1].head<3>();
-      q_stage.coeffs() = state.q0.coeffs() + ch * work.q_dot[i - 1];
-      s.phi = state.phi + ch * work.zeta[i - 1].tail(nj);
-      s.zeta = state.zeta + ch * work.zeta_dot[i - 1];
-      work.aux = aux + ch * work.aux_dot[i - 1];
+    // method's order; the dynamics see it normalized
+    s.r0 = state.r0;
+    Eigen::Quaterniond q_stage = state.q0;
+    s.phi = state.phi;
+    s.zeta = state.zeta;
+    if (has_aux) work.aux = aux;
+    for (int j = 0; j < i; ++j) {
+      if (t.a[i][j] == 0.0) continue;
+      const double w = t.a[i][j] * h;
+      s.r0 += w * work.zeta[j].head<3>();
+      q_stage.coeffs() += w * work.q_dot[j];
+      s.phi += w * work.zeta[j].tail(nj);
+      s.zeta += w * work.zeta_dot[j];
+      if (has_aux) work.aux += w * work.aux_dot[j];
     }
     s.q0 = q_stage.normalized();
     work.zeta[i] = s.zeta;
     work.q_dot[i] = quaternion_rate(q_stage, s.zeta.segment<3>(3));
-    inputs.evaluate(ch, s, work.aux, work.u[i], work.aux_dot[i]);
+    inputs.evaluate(t.c[i] * h, s, work.aux, work.u[i], work.aux_dot[i]);
     work.zeta_dot[i] = forward_dynamics(model, data, s, work.u[i]);
   }
-  // y + h/6 (k1 + 2 k2 + 2 k3 + k4)
-  const double h6 = h / 6.0;
-  state.r0 += h6 * (work.zeta[0].head<3>() + 2.0 * work.zeta[1].head<3>() +
-                    2.0 * work.zeta[2].head<3>() + work.zeta[3].head<3>());
-  state.q0.coeffs() = (state.q0.coeffs() + h6 * (work.q_dot[0] + 2.0 * work.q_dot[1] +
-                                                 2.0 * work.q_dot[2] + work.q_dot[3]))
-                          .normalized();
-  state.phi += h6 * (work.zeta[0].tail(nj) + 2.0 * work.zeta[1].tail(nj) +
-                     2.0 * work.zeta[2].tail(nj) + work.zeta[3].tail(nj));
-  state.zeta +=
-      h6 * (work.zeta_dot[0] + 2.0 * work.zeta_dot[1] + 2.0 * work.zeta_dot[2] + work.zeta_dot[3]);
-  if (aux.size() > 0) {
-    aux += h6 * (work.aux_dot[0] + 2.0 * work.aux_dot[1] + 2.0 * work.aux_dot[2] + work.aux_dot[3]);
+  // y + h Σ b_i k_i
+  Eigen::Vector4d q = state.q0.coeffs();
+  for (int i = 0; i < t.stages; ++i) {
+    if (t.b[i] == 0.0) continue;
+    const double w = t.b[i] * h;
+    state.r0 += w * work.zeta[i].head<3>();
+    q += w * work.q_dot[i];
+    state.phi += w * work.zeta[i].tail(nj);
+    state.zeta += w * work.zeta_dot[i];
+    if (has_aux) aux += w * work.aux_dot[i];
   }
+  state.q0.coeffs() = q.normalized();
 }
 
 }  // namespace uvms

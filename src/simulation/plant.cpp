@@ -44,17 +44,36 @@ Plant::Plant(const Model& model, const ActuatorSettings& actuators, const Sensor
       servos_(model_, actuators,
               static_dynamics(model_, data_, state_).M.diagonal().tail(model_.njoints())),
       sensors_(model_, sensors, seed),
-      u_(Eigen::VectorXd::Zero(model_.nv())) {
+      u_(Eigen::VectorXd::Zero(model_.nv())),
+      clamps_(model_.njoints(), 0),
+      start_state_(state_),
+      start_integral_(servos_.integral()) {
   // servos that already hold the arm: the static joint torques at the initial configuration
   servos_.preload(data_.bias.tail(model_.njoints()));
   sensors_.sample(time_, state_);
 }
 
-void Plant::step(double h) {
+void Plant::step(double h, Integrator method) {
   servos_.torques(state_.phi_dot());  // the servo outputs at the start of the step, for the log
-  rk4_step(model_, data_, work_, state_, servos_.integral(), *this, h);
+  start_state_ = state_;
+  start_integral_ = servos_.integral();
+  watch_clamps_ = refine_clamp_switches_;
+  clamps_switched_ = false;
+  rk_step(method, model_, data_, work_, state_, servos_.integral(), *this, h);
+  watch_clamps_ = false;
   u_ = work_.u[0];
-  thrusters_.step(h);
+  if (clamps_switched_) {
+    state_ = start_state_;
+    servos_.integral() = start_integral_;
+    const double hs = h / kClampSubsteps;
+    for (int k = 0; k < kClampSubsteps; ++k) {
+      rk_step(method, model_, data_, work_, state_, servos_.integral(), *this, hs);
+      thrusters_.step(hs);
+    }
+    ++refined_steps_;
+  } else {
+    thrusters_.step(h);
+  }
   time_ += h;
   sensors_.sample(time_, state_);
 }
@@ -63,6 +82,17 @@ void Plant::evaluate(double dt, const State& stage, const Eigen::VectorXd& aux, 
                      Eigen::VectorXd& aux_dot) {
   u.head<6>() = thrusters_.base_wrench(stage.q0.toRotationMatrix(), dt);
   servos_.law(stage.phi_dot(), aux, u.tail(model_.njoints()), aux_dot);
+  if (!watch_clamps_) return;
+  const Eigen::VectorXd& limit = servos_.torque_limits();
+  for (int j = 0; j < model_.njoints(); ++j) {
+    const double tau = u[6 + j];
+    const signed char side = tau >= limit[j] ? 1 : (tau <= -limit[j] ? -1 : 0);
+    if (dt == 0.0) {
+      clamps_[j] = side;
+    } else if (side != clamps_[j]) {
+      clamps_switched_ = true;
+    }
+  }
 }
 
 }  // namespace uvms

@@ -60,7 +60,7 @@ class NoAllocation : public ::testing::TestWithParam<std::string> {};
 TEST_P(NoAllocation, PlantStepFunctionsAllocateNothing) {
   const Model model = test::load_test_model(GetParam());
   Data data(model);
-  Rk4Workspace work(model);
+  RkWorkspace work(model);
   std::mt19937 rng(30);
   State state = test::random_state(model, rng);
   const Eigen::VectorXd u = test::random_input(model, rng);

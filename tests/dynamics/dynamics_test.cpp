@@ -76,7 +76,7 @@ TEST_P(DynamicsOnModel, MomentumRateEqualsExternalWrench) {
   Model model = test::load_test_model(GetParam());
   model.environment.current = Vec3(0.1, 0.05, -0.02);
   Data data(model);
-  Rk4Workspace work(model);
+  RkWorkspace work(model);
   std::mt19937 rng(23);
   auto momentum_at = [&](const State& s) {
     forward_kinematics(model, data, s);
@@ -114,7 +114,7 @@ TEST_P(DynamicsOnModel, IdealFluidConservesMomentumAndEnergy) {
   Model model = test::load_test_model(GetParam());
   model.effects.drag = model.effects.gravity = model.effects.buoyancy = false;
   Data data(model);
-  Rk4Workspace work(model);
+  RkWorkspace work(model);
   std::mt19937 rng(24);
   State s0 = test::random_state(model, rng);
   auto evaluate = [&](const State& s) {
@@ -165,31 +165,49 @@ TEST_P(DynamicsOnModel, IdealFluidConservesMomentumAndEnergy) {
   EXPECT_LT(worst_s, 1e-9);
 }
 
-// global error of RK4 falls by 2⁴ when h is halved. Drag is off: |w| w has a discontinuous
-// second derivative wherever a flow component passes through zero, and a right-hand side that is
-// only C¹ does not show the fourth order cleanly.
-TEST_P(DynamicsOnModel, Rk4ConvergesWithFourthOrder) {
-  Model model = test::load_test_model(GetParam());
+// Convergence of `method` over 1 s from a random state and input: the first h (from 0.04 s,
+// halving) at which runs at h and h/2 agree to `close`, and the ratio of that difference to the
+// one between h/2 and h/4; 2^p for a method of order p once h is in the asymptotic range.
+double error_ratio(const std::string& model_name, Integrator method, double close) {
+  Model model = test::load_test_model(model_name);
   model.effects.drag = false;
   Data data(model);
-  Rk4Workspace work(model);
+  RkWorkspace work(model);
   std::mt19937 rng(25);
   const State s0 = test::random_state(model, rng);
   forward_dynamics(model, data, s0, Eigen::VectorXd::Zero(model.nv()));
   const Eigen::VectorXd u = test::random_input(model, rng, data.M);
-  auto run = [&](double h) {
+  auto run = [&](double step) {
     State s = s0;
-    const int steps = static_cast<int>(std::lround(1.0 / h));
-    for (int k = 0; k < steps; ++k) rk4_step(model, data, work, s, u, h);
+    const int steps = static_cast<int>(std::lround(1.0 / step));
+    for (int k = 0; k < steps; ++k) rk_step(method, model, data, work, s, u, step);
     Eigen::VectorXd y(3 + 4 + model.njoints() + model.nv());
     y << s.r0, s.q0.coeffs(), s.phi, s.zeta;
     return y;
   };
-  const double h = 0.005;
-  const Eigen::VectorXd y1 = run(h), y2 = run(h / 2), y4 = run(h / 4);
-  const double ratio = (y1 - y2).norm() / (y2 - y4).norm();
+  for (double h = 0.04; h > 2e-4; h /= 2) {
+    const Eigen::VectorXd y1 = run(h), y2 = run(h / 2);
+    const double d1 = (y1 - y2).norm();
+    if (d1 < close) return d1 / (y2 - run(h / 4)).norm();
+  }
+  ADD_FAILURE() << "no h down to 0.3 ms converged to " << close;
+  return 0.0;
+}
+
+// global error of RK4 falls by 2⁴ when h is halved. Drag is off: |w| w has a discontinuous
+// second derivative wherever a flow component passes through zero, and a right-hand side that is
+// only C¹ does not show the fourth order cleanly.
+TEST_P(DynamicsOnModel, Rk4ConvergesWithFourthOrder) {
+  const double ratio = error_ratio(GetParam(), Integrator::rk4, 1e-6);
   EXPECT_GT(ratio, 14.0);
   EXPECT_LT(ratio, 18.0);
+}
+
+// and Butcher's RK6 by 2⁶ (a looser `close`: its h/4 error must stay far above round-off)
+TEST_P(DynamicsOnModel, Rk6ConvergesWithSixthOrder) {
+  const double ratio = error_ratio(GetParam(), Integrator::rk6, 1e-5);
+  EXPECT_GT(ratio, 52.0);
+  EXPECT_LT(ratio, 72.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllModels, DynamicsOnModel, ::testing::ValuesIn(test::test_model_names()));

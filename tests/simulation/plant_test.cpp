@@ -1,6 +1,6 @@
 // The plant: a trimmed robot at rest stays at rest, thrust moves the vehicle the way it points,
-// the step applies what the actuators hold, and keeps RK4's fourth order with the actuators in
-// the loop (design §5-6).
+// the step applies what the actuators hold, keeps RK4's fourth order (and RK6's sixth) with the
+// actuators in the loop, and does a step in which a servo clamp switches in substeps (design §5-6).
 #include "uvms/simulation/plant.hpp"
 
 #include <gtest/gtest.h>
@@ -112,9 +112,8 @@ TEST(Plant, OwnsItsModelWithTheGivenCurrent) {
 // thrust fixed in the turning vehicle, the servos' PI loops on the joint rates and the thrust lag
 // all act at every RK4 stage: halving h divides the error by about 2⁴ (drag off: |w| w is only
 // C¹ where a flow component changes sign, which would blur the order)
-TEST(Plant, StepIsFourthOrderWithTheActuatorsInTheLoop) {
-  Model model = test::load_test_model("paper_uvms");
-  model.effects.drag = false;
+// the state after 0.4 s of steps h with `method`, the actuators in the loop (thrust lag, servos)
+Eigen::VectorXd actuated_run(const Model& model, Integrator method, double h) {
   ActuatorSettings actuators;
   actuators.thruster_time_constant = 0.05;
   State start = case1_start(model);
@@ -122,29 +121,106 @@ TEST(Plant, StepIsFourthOrderWithTheActuatorsInTheLoop) {
   start.zeta << 0.05, 0.02, -0.01, 0.1, -0.15, 0.2, rates;
   Eigen::VectorXd volts(6);
   volts << 2.0, -3.0, 4.0, 1.5, -2.5, 3.5;
-  auto run = [&](double h) {
-    Plant plant(model, actuators, ideal_sensors(), start, Vec3::Zero(), 1);
-    plant.thrusters().set_voltages(volts);
-    plant.servos().set_velocity_commands(rates);
-    const int steps = static_cast<int>(std::lround(0.4 / h));
-    for (int k = 0; k < steps; ++k) {
-      plant.step(h);
-      for (int j = 0; j < model.njoints(); ++j) EXPECT_FALSE(plant.servos().saturated()[j]);
-    }
-    Eigen::VectorXd y(3 + 4 + 2 * model.njoints() + 6);
-    y << plant.state().r0, plant.state().q0.coeffs(), plant.state().phi, plant.state().zeta;
-    return y;
-  };
-  const Eigen::VectorXd reference = run(0.4 / 4096);
+  Plant plant(model, actuators, ideal_sensors(), start, Vec3::Zero(), 1);
+  plant.thrusters().set_voltages(volts);
+  plant.servos().set_velocity_commands(rates);
+  const int steps = static_cast<int>(std::lround(0.4 / h));
+  for (int k = 0; k < steps; ++k) {
+    plant.step(h, method);
+    for (int j = 0; j < model.njoints(); ++j) EXPECT_FALSE(plant.servos().saturated()[j]);
+  }
+  EXPECT_EQ(plant.refined_steps(), 0);
+  Eigen::VectorXd y(3 + 4 + 2 * model.njoints() + 6);
+  y << plant.state().r0, plant.state().q0.coeffs(), plant.state().phi, plant.state().zeta;
+  return y;
+}
+
+TEST(Plant, StepIsFourthOrderWithTheActuatorsInTheLoop) {
+  Model model = test::load_test_model("paper_uvms");
+  model.effects.drag = false;
+  const Eigen::VectorXd reference = actuated_run(model, Integrator::rk4, 0.4 / 4096);
   double previous = 0.0;
   for (const double h : {0.4 / 64, 0.4 / 128, 0.4 / 256}) {
-    const double error = (run(h) - reference).norm();
+    const double error = (actuated_run(model, Integrator::rk4, h) - reference).norm();
     if (previous > 0.0) {
       EXPECT_GT(previous / error, 14.0) << "h = " << h;
       EXPECT_LT(previous / error, 20.0) << "h = " << h;
     }
     previous = error;
   }
+}
+
+TEST(Plant, StepIsSixthOrderWithRk6) {
+  Model model = test::load_test_model("paper_uvms");
+  model.effects.drag = false;
+  const Eigen::VectorXd reference = actuated_run(model, Integrator::rk6, 0.4 / 2048);
+  double previous = 0.0;
+  for (const double h : {0.4 / 64, 0.4 / 128, 0.4 / 256}) {
+    const double error = (actuated_run(model, Integrator::rk6, h) - reference).norm();
+    if (previous > 0.0) {
+      EXPECT_GT(previous / error, 50.0) << "h = " << h;
+      EXPECT_LT(previous / error, 80.0) << "h = " << h;
+    }
+    previous = error;
+  }
+}
+
+// a step in which a servo's torque clamp switches is done again in substeps: it ends where
+// kClampSubsteps steps of h / kClampSubsteps end; a step with no clamp switch does not
+TEST(Plant, AStepInWhichAServoClampSwitchesIsDoneInSubsteps) {
+  const Model model = test::load_test_model("paper_uvms");
+  const int n = Plant::kClampSubsteps;
+  auto commanded = [&](const Eigen::VectorXd& cmd) {
+    Plant plant(model, ActuatorSettings{}, ideal_sensors(), case1_start(model), Vec3::Zero(), 1);
+    plant.thrusters().set_voltages(Eigen::VectorXd::Zero(6));
+    plant.servos().set_velocity_commands(cmd);
+    return plant;
+  };
+  // a rate step on the first joint that its servo meets with 30 % more than its torque limit:
+  // clamped at first, released once the joint has sped up
+  Plant probe = commanded(Eigen::VectorXd::Zero(model.njoints()));
+  const double limit = probe.servos().torque_limits()[0];
+  const double holding = probe.servos().ki()[0] * probe.servos().integral()[0];
+  Eigen::VectorXd cmd = Eigen::VectorXd::Zero(model.njoints());
+  cmd[0] = (1.3 * limit - holding) / probe.servos().kp()[0];
+  // when the clamp releases, found with short steps
+  probe = commanded(cmd);
+  double release = 0.0;
+  for (int k = 0; k < 10000 && release == 0.0; ++k) {
+    probe.step(1e-5);
+    if (!probe.servos().saturated()[0]) release = probe.time();
+  }
+  ASSERT_GT(release, 1e-4);
+
+  // one step over the release against the substeps it should be done in
+  const double h = 2.0 * release;
+  Plant one = commanded(cmd), many = commanded(cmd), plain = commanded(cmd);
+  many.set_refine_clamp_switches(false);
+  plain.set_refine_clamp_switches(false);
+  one.step(h);
+  EXPECT_TRUE(one.servos().saturated()[0]);  // clamped at the step's start
+  EXPECT_EQ(one.refined_steps(), 1);
+  for (int k = 0; k < n; ++k) many.step(h / n);
+  EXPECT_LT((one.state().zeta - many.state().zeta).norm(), 1e-12);
+  EXPECT_LT((one.state().phi - many.state().phi).norm(), 1e-12);
+  EXPECT_LT((one.servos().integral() - many.servos().integral()).norm(), 1e-12);
+  // and far more accurate than the plain step over the kink
+  plain.step(h);
+  EXPECT_EQ(plain.refined_steps(), 0);
+  Plant fine = commanded(cmd);
+  for (int k = 0; k < 1000; ++k) fine.step(h / 1000);
+  const double refined_error = (one.state().zeta - fine.state().zeta).norm();
+  const double plain_error = (plain.state().zeta - fine.state().zeta).norm();
+  EXPECT_LT(refined_error, 0.01 * plain_error) << refined_error << " vs " << plain_error;
+
+  // a command well inside the limit: one step is one step
+  cmd[0] *= 0.1;
+  Plant calm = commanded(cmd), calm_many = commanded(cmd);
+  calm_many.set_refine_clamp_switches(false);
+  calm.step(h);
+  for (int k = 0; k < n; ++k) calm_many.step(h / n);
+  EXPECT_EQ(calm.refined_steps(), 0);
+  EXPECT_GT((calm.state().zeta - calm_many.state().zeta).norm(), 1e-12);
 }
 
 }  // namespace

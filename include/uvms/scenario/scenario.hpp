@@ -15,6 +15,7 @@
 
 #include "uvms/control/settings.hpp"
 #include "uvms/model/model.hpp"
+#include "uvms/simulation/integrator.hpp"
 #include "uvms/simulation/settings.hpp"
 
 namespace uvms {
@@ -46,6 +47,7 @@ struct Scenario {
   TrajectorySettings trajectory;
   double duration = 40.0;  ///< s
   double step = 2.5e-3;    ///< h, integration step, s (bench/README.md, "Step study")
+  Integrator integrator = Integrator::rk4;  ///< the fixed-step method
   ControllerSettings controller;
   ActuatorSettings actuators;
   SensorSettings sensors;

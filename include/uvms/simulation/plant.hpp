@@ -2,13 +2,14 @@
 /// \file
 /// The plant (design §0, §5, §6): the hydrodynamic multibody simulation of eq. 1-15 with its
 /// thrusters, joint servos and sensors. It owns its own Model copy (the controller has another),
-/// its Data and State, and advances them by fixed RK4 steps. The actuators act at every RK4
+/// its Data and State, and advances them by fixed Runge-Kutta steps. The actuators act at every
 /// stage: the thrusts (held voltages, through the lag) turn with the vehicle, the servo law
 /// reads the stage's joint rates, and the servos' integrals are states integrated with the
-/// mechanics, so that the step keeps RK4's order wherever the dynamics are smooth.
+/// mechanics, so that the step keeps the method's order wherever the dynamics are smooth.
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <vector>
 
 #include "uvms/math/types.hpp"
 #include "uvms/model/data.hpp"
@@ -34,11 +35,22 @@ class Plant : private StageInputs {
   Plant(const Model& model, const ActuatorSettings& actuators, const SensorSettings& sensors,
         const State& initial, const Vec3& current, std::uint64_t seed);
 
-  /// One step of length h: RK4 with the actuators evaluated at each stage (the servo outputs
-  /// at the start of the step are recorded for JointServos::last_torques() and saturated());
-  /// the thrust lag and the time advance; then the sensors sample the new state. Allocates
-  /// nothing.
-  void step(double h);
+  /// One step of length h: `method` (RK4 unless said) with the actuators evaluated at each
+  /// stage (the servo outputs at the start of the step are recorded for
+  /// JointServos::last_torques() and saturated()); the thrust lag and the time advance; then the
+  /// sensors sample the new state. A step in which a servo's torque clamp engages or releases
+  /// (its stages disagree on which joints are clamped) is done again as kClampSubsteps steps of
+  /// h / kClampSubsteps: the right-hand side has a kink there, where no method keeps its order,
+  /// and the shorter steps shrink that step's error by about kClampSubsteps³. Allocates nothing.
+  void step(double h, Integrator method = Integrator::rk4);
+
+  /// Substeps of a step in which a servo clamp engages or releases.
+  static constexpr int kClampSubsteps = 16;
+  /// The number of steps so far that were done again in substeps.
+  long refined_steps() const { return refined_steps_; }
+  /// Whether step() redoes a step with a clamp switch in substeps (default on; off for studies
+  /// of the effect).
+  void set_refine_clamp_switches(bool on) { refine_clamp_switches_ = on; }
 
   double time() const { return time_; }  ///< s
   const State& state() const { return state_; }
@@ -54,20 +66,27 @@ class Plant : private StageInputs {
   const Eigen::VectorXd& applied_input() const { return u_; }
 
  private:
-  // the actuators at an RK4 stage: thrust at the stage's attitude, servo law at its joint rates
-  // and integrals (aux)
+  // the actuators at a Runge-Kutta stage: thrust at the stage's attitude, servo law at its joint
+  // rates and integrals (aux)
   void evaluate(double dt, const State& stage, const Eigen::VectorXd& aux, Eigen::VectorXd& u,
                 Eigen::VectorXd& aux_dot) override;
 
   Model model_;
   Data data_;
   State state_;
-  Rk4Workspace work_;
+  RkWorkspace work_;
   ThrusterBank thrusters_;
   JointServos servos_;
   Sensors sensors_;
   Eigen::VectorXd u_;
   double time_ = 0.0;
+  // the clamp-switch watch of step(): which joints' torques are clamped (−1, 0, +1) at the first
+  // stage, whether a later stage differed, and the state to go back to
+  std::vector<signed char> clamps_;
+  bool refine_clamp_switches_ = true, watch_clamps_ = false, clamps_switched_ = false;
+  State start_state_;
+  Eigen::VectorXd start_integral_;
+  long refined_steps_ = 0;
 };
 
 }  // namespace uvms

@@ -81,8 +81,9 @@ class JointServos {
   const Eigen::VectorXd& commands() const { return commands_; }
   /// The last torques() result, N m.
   const Eigen::VectorXd& last_torques() const { return tau_; }
-  const Eigen::VectorXd& kp() const { return kp_; }  ///< N m s/rad
-  const Eigen::VectorXd& ki() const { return ki_; }  ///< N m/rad
+  const Eigen::VectorXd& torque_limits() const { return torque_limit_; }  ///< N m
+  const Eigen::VectorXd& kp() const { return kp_; }                       ///< N m s/rad
+  const Eigen::VectorXd& ki() const { return ki_; }                       ///< N m/rad
   int size() const { return static_cast<int>(tau_.size()); }
 
  private:
