@@ -37,7 +37,7 @@ RacController::RacController(const Model& plant_model, const ControllerSettings&
       allocation_(model_, dead_band),
       ntask_(6 + 6 * model_.narms()),
       nv_(model_.nv()),
-      svd_(ntask_, nv_, Eigen::ComputeThinU | Eigen::ComputeThinV),
+      sr_inverse_(ntask_, nv_, settings.rac.sr_threshold, settings.rac.sr_damping),
       cmd_(model_.njoints(), allocation_.nthrusters()) {
   for (Eigen::VectorXd* v :
        {&x_, &x_d_, &x_d_prev_, &x_d_next_, &e_x_, &e_x_prev_, &nu_, &nu_d_, &nu_d_next_, &rhs_}) {
@@ -45,7 +45,6 @@ RacController::RacController(const Model& plant_model, const ControllerSettings&
   }
   alpha_d_.setZero(nv_);
   v_.setZero(nv_);
-  svd_work_.setZero(nv_);
   tip_rpy0_.setZero(3 * model_.narms());
   W_.setZero(ntask_, nv_);
   W_prev_.setZero(ntask_, nv_);
@@ -131,18 +130,8 @@ void RacController::solve_weighted() {
   const Eigen::VectorXd& w = settings_.rac.task_weights;
   Ww_ = w.asDiagonal() * W_;
   rhs_.array() *= w.array();
-  svd_.compute(Ww_);
-  const auto& sigma = svd_.singularValues();
-  const double s_max = sigma[0], s_min = sigma[sigma.size() - 1];
-  cmd_.cond_W = s_min > 0.0 ? s_max / s_min : std::numeric_limits<double>::infinity();
-  const double eps = settings_.rac.sr_threshold, lam_max = settings_.rac.sr_damping;
-  const double lam2 = s_min < eps ? lam_max * lam_max * (1.0 - (s_min / eps) * (s_min / eps)) : 0.0;
-  svd_work_.noalias() = svd_.matrixU().transpose() * rhs_;
-  for (int i = 0; i < sigma.size(); ++i) {
-    const double s = sigma[i];
-    svd_work_[i] = (s * s + lam2) > 0.0 ? svd_work_[i] * s / (s * s + lam2) : 0.0;
-  }
-  alpha_d_.noalias() = svd_.matrixV() * svd_work_;
+  sr_inverse_.solve(Ww_, rhs_, alpha_d_);
+  cmd_.cond_W = sr_inverse_.condition();
   alpha_d_ /= settings_.period;
 }
 

@@ -12,17 +12,18 @@
 ///
 /// with f(k) = [ṡ(k); 0], e_x = x_d − x (angles wrapped), e_ν = ν_d − ν. The last term of eq. 18,
 /// implied by eq. 17 but missing as printed, is the `wdot_term` switch. ν_d(k+1) uses x_d(k+1)
-/// and e_x(k), known at k, and S_0e at k. W⁺ is a row-weighted, singularity-robust least-squares
-/// inverse by SVD. The vehicle wrench is the first six rows of the controller model's inverse
-/// dynamics at (q, ζ, α_d); the joints get φ̇ + T φ̈_d (servo velocity mode) or the joint rows of
-/// the inverse dynamics (torque mode); the wrench goes to the thrusters by ThrusterAllocation.
+/// and e_x(k), known at k, and S_0e at k. W⁺ is the singularity-robust least-squares inverse
+/// (SrInverse) of the row-weighted W. The vehicle wrench is the first six rows of the controller
+/// model's inverse dynamics at (q, ζ, α_d); the joints get φ̇ + T φ̈_d (servo velocity mode) or the
+/// joint rows of the inverse dynamics (torque mode); the wrench goes to the thrusters by
+/// ThrusterAllocation.
 
 #include <Eigen/Core>
-#include <Eigen/SVD>
 #include <vector>
 
 #include "uvms/control/controller.hpp"
 #include "uvms/control/settings.hpp"
+#include "uvms/control/sr_inverse.hpp"
 #include "uvms/control/thruster_allocation.hpp"
 #include "uvms/control/trajectory.hpp"
 #include "uvms/model/data.hpp"
@@ -75,8 +76,7 @@ class RacController : public Controller {
   Eigen::MatrixXd W_, W_prev_, dW_, Ww_;
   std::vector<Mat3> S_blocks_;  ///< S_ψ of each 6-row block (eq. 19's S_0e)
   std::vector<Eigen::MatrixXd> B_arm_;
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd_;
-  Eigen::VectorXd svd_work_;
+  SrInverse sr_inverse_;
 
   // momentum rate
   Vec6 sdot_ = Vec6::Zero(), s_prev_ = Vec6::Zero(), last_thrust_about_origin_ = Vec6::Zero();
