@@ -122,7 +122,8 @@ TEST(Scenario, Case1HasThePapersValues) {
   EXPECT_EQ(s.trajectory.time_law, TrajectorySettings::TimeLaw::kQuintic);
   EXPECT_DOUBLE_EQ(s.trajectory.duration, 15.0);
   EXPECT_DOUBLE_EQ(s.duration, 40.0);
-  EXPECT_DOUBLE_EQ(s.step, 2.5e-3);  // not the paper's: the step study's (bench/README.md)
+  EXPECT_DOUBLE_EQ(s.step, 6.25e-3);  // not the paper's: the step study's (bench/README.md)
+  EXPECT_EQ(s.integrator, Integrator::rk4);
 
   // the bands of Figs. 6-7: ±0.05 m, ±0.1 rad, ±0.03 m, ±0.01 m after 20 s
   EXPECT_DOUBLE_EQ(s.bands.base_position, 0.05);
@@ -191,7 +192,8 @@ TEST(Scenario, OptionalKeysTakeCase1sValues) {
   EXPECT_EQ(d.controller.period, c.controller.period);
   EXPECT_EQ(d.controller.delay, c.controller.delay);
   EXPECT_EQ(d.duration, c.duration);
-  EXPECT_EQ(d.step, c.step);
+  EXPECT_EQ(d.step, 2.5e-3);  // the generic default; case1 sets its own, from its step study
+  EXPECT_EQ(d.integrator, c.integrator);
   EXPECT_EQ(d.seed, c.seed);
   EXPECT_EQ(d.current, c.current);
   EXPECT_EQ(d.trajectory.duration, c.trajectory.duration);
@@ -435,6 +437,8 @@ TEST(ScenarioError, WrongTypes) {
                          "expected quintic or linear, got 'cubic'"));
   EXPECT_TRUE(fails_with(edit("dead_band: nearest", "dead_band: round"), "actuators.dead_band",
                          "expected nearest, zero or edge"));
+  EXPECT_TRUE(
+      fails_with(edit("integrator: rk4", "integrator: rk5"), "integrator", "expected rk4 or rk6"));
   EXPECT_TRUE(fails_with(kMinimal + "sensors: 3\n", "sensors", 8, "expected a map"));
   EXPECT_TRUE(fails_with(edit("seed: 1", "seed: 1.5"), "seed",
                          "expected a non-negative integer, got '1.5'"));
@@ -468,7 +472,7 @@ TEST(ScenarioError, GainsOutsideTheConvergenceCondition) {
 
 TEST(ScenarioError, NonPositivePeriodStepDurationOrRates) {
   EXPECT_TRUE(fails_with(edit("period: 0.05", "period: 0"), "controller.period", "must be > 0"));
-  EXPECT_TRUE(fails_with(edit("step: 0.0025", "step: -0.0025"), "step", "must be > 0"));
+  EXPECT_TRUE(fails_with(edit("step: 0.00625", "step: -0.00625"), "step", "must be > 0"));
   EXPECT_TRUE(fails_with(edit("duration: 40.0", "duration: 0"), "duration", "must be > 0"));
   EXPECT_TRUE(
       fails_with(edit("duration: 15.0", "duration: 0.0"), "trajectory.duration", "must be > 0"));
@@ -486,12 +490,12 @@ TEST(ScenarioError, NonPositivePeriodStepDurationOrRates) {
 
 TEST(ScenarioError, PeriodNotAWholeNumberOfSteps) {
   EXPECT_TRUE(fails_with(edit("period: 0.05", "period: 0.0505"), "controller.period",
-                         "must be a whole number of integration steps (0.0025 s); T/h = 20.2"));
+                         "must be a whole number of integration steps (0.00625 s); T/h = 8.08"));
   // within 1e-9 relative is accepted
   EXPECT_NO_THROW(parse_scenario(edit("period: 0.05", "period: 0.05000000000001").text, "ok"));
   // only the step given: the step is blamed
   const Edited e =
-      edit("  period: 0.05 ", "  # period ", 1, edit("step: 0.0025", "step: 0.003").text);
+      edit("  period: 0.05 ", "  # period ", 1, edit("step: 0.00625", "step: 0.003").text);
   EXPECT_TRUE(fails_with(e.text, "step", line_of(e.text, "step: 0.003"),
                          "whole number of integration steps"));
 }

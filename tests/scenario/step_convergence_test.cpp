@@ -1,7 +1,8 @@
 // Convergence in the integration step (issue 5): the built-in cases at their default step h
 // against a run at h/10, end-tips compared row by row at the controller ticks, must agree to
-// 1e-5 m; and the commands of the fine run, replayed open loop at h, isolate the integrator's
-// share. (The full study over several steps: build/bench/uvms_step_study, bench/README.md.)
+// 1e-5 m, with the fine run's commands replayed open loop at h (the integrator's error) and in
+// closed loop up to the first dead-band split (uvms/scenario/step_study.hpp says why not
+// beyond). (The full study over several steps: build/bench/uvms_step_study, bench/README.md.)
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,65 +14,48 @@
 #include "uvms/control/command_replay.hpp"
 #include "uvms/scenario/runner.hpp"
 #include "uvms/scenario/scenario.hpp"
+#include "uvms/scenario/step_study.hpp"
 
 namespace uvms {
 namespace {
 
 constexpr double kTolerance = 1e-5;  // m
 
-struct Difference {
-  double max = 0.0;  // m, over every tick and arm
-  double t = 0.0;    // s, where it occurs
-};
-
-// the largest distance between the end-tips of two logs of the same ticks
-Difference tip_difference(const RunLog& a, const RunLog& b) {
-  EXPECT_EQ(a.rows(), b.rows());
-  Difference d;
-  for (int r = 0; r < std::min(a.rows(), b.rows()); ++r) {
-    EXPECT_NEAR(a(r, a.layout().t), b(r, b.layout().t), 1e-9);  // n h, rounded
-    for (const int c : a.layout().tip) {
-      double e2 = 0.0;
-      for (int i = 0; i < 3; ++i) e2 += std::pow(a(r, c + i) - b(r, c + i), 2);
-      if (std::sqrt(e2) > d.max) d = {std::sqrt(e2), a(r, a.layout().t)};
-    }
-  }
-  return d;
-}
-
-// the scenario at a tenth of its default step
-Scenario finer(const std::string& name) {
-  const Scenario sc = load_scenario(name);
-  char step[64];
-  std::snprintf(step, sizeof step, "step=%.17g", sc.step / 10.0);
-  return load_scenario(name, {step});
-}
-
 class DefaultStep : public testing::TestWithParam<const char*> {};
 
 TEST_P(DefaultStep, EndTipsMatchATenTimesFinerStep) {
   const Scenario coarse = load_scenario(GetParam());
-  const Scenario fine = finer(GetParam());
-  std::unique_ptr<Controller> controller = make_controller(fine);
-  CommandRecorder recorder(*controller);
-  const RunLog fine_log = run_scenario(fine, recorder);
-
-  // closed loop: the criterion
-  const Difference closed = tip_difference(run_scenario(coarse), fine_log);
-  // the fine run's commands replayed at the coarse step: the integrator's error alone
-  CommandReplay replay(recorder.commands());
-  const Difference replayed = tip_difference(run_scenario(coarse, replay), fine_log);
+  const Scenario fine = scenario_with_step(GetParam(), {}, coarse.step / 10.0);
+  const StepComparison c = compare_steps(coarse, fine);
   std::printf(
-      "[ step    ] %s, h = %g s vs %g s: max tip difference %.3g m closed loop (t = %g s), "
-      "%.3g m replayed (t = %g s)\n",
-      GetParam(), coarse.step, fine.step, closed.max, closed.t, replayed.max, replayed.t);
-  EXPECT_LE(closed.max, kTolerance) << "at t = " << closed.t << " s";
-  EXPECT_LE(replayed.max, kTolerance) << "at t = " << replayed.t << " s";
+      "[ step    ] %s, h = %g s vs %g s: max tip difference %.3g m closed loop (t = %g s), %.3g m "
+      "before the first dead-band split (tick %d), %.3g m replayed (t = %g s)\n",
+      GetParam(), coarse.step, fine.step, c.closed_loop.max, c.closed_loop.t, c.before_split.max,
+      c.split_tick, c.replayed.max, c.replayed.t);
+  // the integrator's error: the fine run's commands replayed at the default step
+  EXPECT_LE(c.replayed.max, kTolerance) << "at t = " << c.replayed.t << " s";
+  // closed loop, as long as the two runs take the same dead-band decisions
+  EXPECT_LE(c.before_split.max, kTolerance) << "at t = " << c.before_split.t << " s";
+  // the comparison covers most of the run
+  if (c.split_tick >= 0) EXPECT_GT(c.split_tick * coarse.controller.period, coarse.duration / 2);
   // the two runs are different computations (the step override took effect)
-  EXPECT_GT(closed.max, 0.0);
+  EXPECT_GT(c.closed_loop.max, 0.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltIn, DefaultStep, testing::Values("case1", "case2"));
+
+// the dead-band split: the first tick at which one run's voltage is zero and the other's not
+TEST(StepStudy, FindsTheFirstDeadBandSplit) {
+  ControlCommand a(0, 3), b(0, 3);
+  a.voltages << 0.0, 2.0, -1.5;
+  b.voltages << 0.0, 2.1, -1.4;  // different voltages, the same sides
+  std::vector<ControlCommand> x = {a, a, a}, y = {b, b, b};
+  EXPECT_EQ(first_dead_band_split(x, y), -1);
+  y[2].voltages[1] = 0.0;
+  EXPECT_EQ(first_dead_band_split(x, y), 2);
+  x[1].voltages[0] = 1.3;
+  EXPECT_EQ(first_dead_band_split(x, y), 1);
+}
 
 TEST(CommandReplay, ReproducesTheRecordedRunExactly) {
   const Scenario sc = load_scenario("case1", {"duration=5"});
