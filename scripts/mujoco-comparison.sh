@@ -35,5 +35,6 @@ fi
 
 echo "== step study: end-tips against a 10x finer step, closed loop and replayed"
 "$build_dir"/bench/uvms_step_study case1
+"$build_dir"/bench/uvms_step_study case1 --set integrator=rk6 --steps 0.0025,0.005,0.00625,0.01
 "$build_dir"/bench/uvms_step_study case2 --steps 0.001,0.0025,0.005,0.01
 "$build_dir"/tests/uvms_tests --gtest_filter='*DefaultStep*' | grep -E '^\[ step|OK|FAILED|Failure'
