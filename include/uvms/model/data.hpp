@@ -24,8 +24,10 @@ struct BodyData {
   // body_inertias
   Mat3 M_T = Mat3::Zero();  ///< m E₃ + R M_a Rᵀ (eq. 4-5), kg
   Mat3 I_T = Mat3::Zero();  ///< R (I + I_a) Rᵀ about the CoM (eq. 4-5), kg m²
-  Mat6 I_O = Mat6::Zero();  ///< spatial inertia about the inertial origin, [linear; angular]
-  Mat6 I_c = Mat6::Zero();  ///< composite spatial inertia of the subtree, about the origin
+  // mass_matrix
+  /// composite spatial inertia of the subtree about the origin, [linear; angular]: the sum of
+  /// the bodies' [[M_T, −M_T r̃], [r̃ M_T, I_T − r̃ M_T r̃]]
+  Mat6 I_c = Mat6::Zero();
 
   // forward_velocities
   Vec3 omega = Vec3::Zero();  ///< ω_i, rad/s

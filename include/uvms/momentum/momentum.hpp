@@ -20,8 +20,7 @@
 
 namespace uvms {
 
-/// M_T,i, I_T,i (eq. 4-5) and the spatial inertia of each body about the inertial origin,
-/// [[M_T, −M_T r̃], [r̃ M_T, I_T − r̃ M_T r̃]]. Added mass enters only if model.effects.added_mass.
+/// M_T,i and I_T,i of each body (eq. 4-5). Added mass enters only if model.effects.added_mass.
 /// Needs forward_kinematics.
 void body_inertias(const Model& model, Data& data);
 
