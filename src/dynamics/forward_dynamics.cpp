@@ -19,9 +19,7 @@ const Eigen::VectorXd& forward_dynamics(const Model& model, Data& data, const St
   body_inertias(model, data);
   external_forces(model, data);
   // bias N ζ + f_D: inverse dynamics at zero acceleration
-  data.scratch_a.setZero();
-  rnea_pass(model, data, data.scratch_a);
-  data.bias = data.tau;
+  bias_pass(model, data);
   // M ζ̇ = u − bias
   mass_matrix(model, data);
   data.L = data.M;

@@ -16,19 +16,26 @@ namespace {
 // and reloaded whole stalls the store-to-load forwarding); always inlined, as GCC would leave
 // them out of line and pass the 3-vectors back through memory.
 
-// the vehicle's accelerations from ζ̇'s first six entries [r̈_0; ω̇_0]
-template <class Derived>
+// the vehicle's accelerations from ζ̇'s first six entries [r̈_0; ω̇_0] (zero if kAtRest)
+template <bool kAtRest, class Derived>
 [[gnu::always_inline]] inline void base_acceleration(const Eigen::MatrixBase<Derived>& zeta_dot,
                                                      BodyData& bd) {
   const Vec3 c = bd.r - bd.p;
-  bd.omega_dot = zeta_dot.template segment<3>(3);
-  bd.a = zeta_dot.template head<3>() + bd.omega_dot.cross(c) + bd.omega.cross(bd.omega.cross(c));
+  if constexpr (kAtRest) {
+    bd.omega_dot.setZero();
+    bd.a = bd.omega.cross(bd.omega.cross(c));
+  } else {
+    bd.omega_dot = zeta_dot.template segment<3>(3);
+    bd.a = zeta_dot.template head<3>() + bd.omega_dot.cross(c) + bd.omega.cross(bd.omega.cross(c));
+  }
 }
 
-// a link's accelerations from its parent's and its joint acceleration φ̈
+// a link's accelerations from its parent's and its joint acceleration φ̈ (zero if kAtRest)
+template <bool kAtRest>
 [[gnu::always_inline]] inline void link_acceleration(double qdd, const BodyData& parent,
                                                      BodyData& bd) {
-  bd.omega_dot = parent.omega_dot + bd.qd * detail::lazy_cross(parent.omega, bd.k) + qdd * bd.k;
+  bd.omega_dot = parent.omega_dot + bd.qd * detail::lazy_cross(parent.omega, bd.k);
+  if constexpr (!kAtRest) bd.omega_dot += qdd * bd.k;
   const Vec3 pp = bd.p - parent.r;  // joint point from the parent's CoM
   const Vec3 a_p =
       parent.a + parent.omega_dot.cross(pp) + parent.omega.cross(parent.omega.cross(pp));
@@ -66,26 +73,38 @@ template <class Derived>
   tau.segment<3>(3) = base.f.tail<3>() - base.p.cross(f);
 }
 
+// the pass: forward, accelerations of the vehicle, then of each link from its parent, and the
+// wrench that makes each body move so; backward, each subtree's wrench to its parent, projected
+// on the joint axes into out
+template <bool kAtRest>
+void recursive_pass(const Model& model, Data& data,
+                    const Eigen::Ref<const Eigen::VectorXd>& zeta_dot, bool include_external,
+                    Eigen::VectorXd& out) {
+  base_acceleration<kAtRest>(zeta_dot, data.bodies[0]);
+  body_wrench(data.bodies[0], include_external);
+  for (int j = 0; j < model.njoints(); ++j) {
+    const int i = model.joints[j].body;
+    link_acceleration<kAtRest>(kAtRest ? 0.0 : zeta_dot[6 + j], data.bodies[model.bodies[i].parent],
+                               data.bodies[i]);
+    body_wrench(data.bodies[i], include_external);
+  }
+  for (int j = model.njoints() - 1; j >= 0; --j) {
+    const int i = model.joints[j].body;
+    out[6 + j] = pass_to_parent(data.bodies[i], data.bodies[model.bodies[i].parent]);
+  }
+  base_rows(data.bodies[0], out);
+}
+
 }  // namespace
 
 void rnea_pass(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& zeta_dot,
                bool include_external) {
   assert(zeta_dot.size() == model.nv());
-  // forward pass: accelerations of the vehicle, then of each link from its parent, and the
-  // wrench that makes each body move so
-  base_acceleration(zeta_dot, data.bodies[0]);
-  body_wrench(data.bodies[0], include_external);
-  for (int j = 0; j < model.njoints(); ++j) {
-    const int i = model.joints[j].body;
-    link_acceleration(zeta_dot[6 + j], data.bodies[model.bodies[i].parent], data.bodies[i]);
-    body_wrench(data.bodies[i], include_external);
-  }
-  // backward pass: each subtree's wrench goes to its parent; project on the joint axes
-  for (int j = model.njoints() - 1; j >= 0; --j) {
-    const int i = model.joints[j].body;
-    data.tau[6 + j] = pass_to_parent(data.bodies[i], data.bodies[model.bodies[i].parent]);
-  }
-  base_rows(data.bodies[0], data.tau);
+  recursive_pass<false>(model, data, zeta_dot, include_external, data.tau);
+}
+
+void bias_pass(const Model& model, Data& data) {
+  recursive_pass<true>(model, data, data.bias, true, data.bias);
 }
 
 const Eigen::VectorXd& inverse_dynamics(const Model& model, Data& data, const State& state,

@@ -24,4 +24,7 @@ const Eigen::VectorXd& inverse_dynamics(const Model& model, Data& data, const St
 void rnea_pass(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& zeta_dot,
                bool include_external = true);
 
+/// The same pass at ζ̇ = 0, the bias N(q, ζ) ζ + f_D, into data.bias (data.tau is left alone).
+void bias_pass(const Model& model, Data& data);
+
 }  // namespace uvms
