@@ -111,9 +111,8 @@ void BM_StageBias(benchmark::State& st) {
   uvms::forward_velocities(f.model, f.data, s);
   uvms::body_inertias(f.model, f.data);
   uvms::external_forces(f.model, f.data);
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(f.model.nv());
   for (auto _ : st) {
-    uvms::rnea_pass(f.model, f.data, zero);
+    uvms::bias_pass(f.model, f.data);
     benchmark::ClobberMemory();
   }
 }
