@@ -13,6 +13,7 @@
 #include "uvms/control/command_replay.hpp"
 #include "uvms/control/kinematic_controller.hpp"
 #include "uvms/control/rac_controller.hpp"
+#include "uvms/control/sr_inverse.hpp"
 #include "uvms/dynamics/forward_dynamics.hpp"
 #include "uvms/dynamics/inverse_dynamics.hpp"
 #include "uvms/dynamics/mass_matrix.hpp"
@@ -103,6 +104,7 @@ TEST_P(NoAllocation, PlantStepAllocatesNothing) {
   Eigen::VectorXd voltages = Eigen::VectorXd::Zero(nthrusters);
   Eigen::VectorXd rates = Eigen::VectorXd::Constant(model.njoints(), 0.1);
   Eigen::VectorXd torques = Eigen::VectorXd::Constant(model.njoints(), 0.2);
+  const Eigen::VectorXd fast = Eigen::VectorXd::Constant(model.njoints(), 6.0);
 
   const long before = g_allocations.load();
   for (int k = 0; k < 300; ++k) {
@@ -113,14 +115,17 @@ TEST_P(NoAllocation, PlantStepAllocatesNothing) {
     }
     plant.thrusters().set_voltages(voltages);
     if (k < 150) {
-      plant.servos().set_velocity_commands(rates);
+      // a rate step now and then that the servos meet at their torque limits: the steps in
+      // which a clamp engages or releases are redone in substeps
+      plant.servos().set_velocity_commands(k % 50 < 25 ? fast : rates);
     } else {
       plant.servos().set_torque_commands(torques);
     }
-    plant.step(1e-3);
+    plant.step(1e-3, k % 2 == 0 ? Integrator::rk4 : Integrator::rk6);
   }
   EXPECT_EQ(g_allocations.load() - before, 0);
   EXPECT_GT(plant.sensors().measurement().tracker_time, 0.0);
+  EXPECT_GT(plant.refined_steps(), 0);
 }
 
 TEST_P(NoAllocation, RunLogAppendAllocatesNothing) {
@@ -178,6 +183,22 @@ TEST(NoAllocation, ControllerUpdateAllocatesNothing) {
     }
     EXPECT_EQ(g_allocations.load() - before, 0) << "variant " << variant;
   }
+}
+
+// the singularity-robust inverse, by the normal equations and by the SVD
+TEST(NoAllocation, SrInverseAllocatesNothing) {
+  SrInverse sr(18, 12, 1e-3, 1e-2), undamped(18, 12, 0.0, 0.0);
+  Eigen::MatrixXd W = Eigen::MatrixXd::Random(18, 12);
+  const Eigen::VectorXd b = Eigen::VectorXd::Random(18);
+  Eigen::VectorXd x(12);
+  const long before = g_allocations.load();
+  sr.solve(W, b, x);
+  EXPECT_FALSE(sr.used_svd());
+  sr.solve(W, b, x, SrInverse::Method::kSvd);
+  W.col(11) = W.col(10);  // rank 11 with no damping: too ill-conditioned for the normal equations
+  undamped.solve(W, b, x);
+  EXPECT_TRUE(undamped.used_svd());
+  EXPECT_EQ(g_allocations.load() - before, 0);
 }
 
 // replaying recorded commands (the step study's open-loop runs) allocates nothing either
