@@ -42,6 +42,7 @@ nlohmann::json settings_json(const Scenario& sc, const RunOptions& opt) {
   j["overrides"] = opt.overrides;
   j["duration_s"] = sc.duration;
   j["step_s"] = sc.step;
+  j["integrator"] = std::string(integrator_name(sc.integrator));
   j["seed"] = sc.seed;
   j["current_m_s"] = {sc.current.x(), sc.current.y(), sc.current.z()};
   j["controller"] = {
