@@ -135,34 +135,28 @@ Eigen::VectorXd actuated_run(const Model& model, Integrator method, double h) {
   return y;
 }
 
-TEST(Plant, StepIsFourthOrderWithTheActuatorsInTheLoop) {
+// the error against a run at h_reference falls by a ratio in [lo, hi] per halving of h
+void expect_error_ratios(Integrator method, double h_reference, double lo, double hi) {
   Model model = test::load_test_model("paper_uvms");
   model.effects.drag = false;
-  const Eigen::VectorXd reference = actuated_run(model, Integrator::rk4, 0.4 / 4096);
+  const Eigen::VectorXd reference = actuated_run(model, method, h_reference);
   double previous = 0.0;
   for (const double h : {0.4 / 64, 0.4 / 128, 0.4 / 256}) {
-    const double error = (actuated_run(model, Integrator::rk4, h) - reference).norm();
+    const double error = (actuated_run(model, method, h) - reference).norm();
     if (previous > 0.0) {
-      EXPECT_GT(previous / error, 14.0) << "h = " << h;
-      EXPECT_LT(previous / error, 20.0) << "h = " << h;
+      EXPECT_GT(previous / error, lo) << "h = " << h;
+      EXPECT_LT(previous / error, hi) << "h = " << h;
     }
     previous = error;
   }
 }
 
+TEST(Plant, StepIsFourthOrderWithTheActuatorsInTheLoop) {
+  expect_error_ratios(Integrator::rk4, 0.4 / 4096, 14.0, 20.0);  // 2⁴
+}
+
 TEST(Plant, StepIsSixthOrderWithRk6) {
-  Model model = test::load_test_model("paper_uvms");
-  model.effects.drag = false;
-  const Eigen::VectorXd reference = actuated_run(model, Integrator::rk6, 0.4 / 2048);
-  double previous = 0.0;
-  for (const double h : {0.4 / 64, 0.4 / 128, 0.4 / 256}) {
-    const double error = (actuated_run(model, Integrator::rk6, h) - reference).norm();
-    if (previous > 0.0) {
-      EXPECT_GT(previous / error, 50.0) << "h = " << h;
-      EXPECT_LT(previous / error, 80.0) << "h = " << h;
-    }
-    previous = error;
-  }
+  expect_error_ratios(Integrator::rk6, 0.4 / 2048, 50.0, 80.0);  // 2⁶
 }
 
 // a step in which a servo's torque clamp switches is done again in substeps: it ends where
