@@ -286,8 +286,10 @@ TEST(ScenarioOverride, SetsAChoiceAKeyInAFlowMapAndAListElement) {
   const Scenario s =
       load_scenario("case2", {"controller.rac.sdot_estimator=momentum_difference",
                               "controller.rac.base_limits.speed=0.1",
-                              "controller.rac.gamma[6]=0.07", "trajectory.time_law = linear"});
+                              "controller.rac.gamma[6]=0.07", "trajectory.time_law = linear",
+                              "integrator=rk6"});
   EXPECT_EQ(s.controller.rac.sdot_estimator, RacSettings::SdotEstimator::kMomentumDifference);
+  EXPECT_EQ(s.integrator, Integrator::rk6);
   EXPECT_DOUBLE_EQ(s.controller.rac.max_base_speed, 0.1);
   EXPECT_DOUBLE_EQ(s.controller.rac.max_base_accel, 0.0083);  // its neighbours stay
   EXPECT_DOUBLE_EQ(s.controller.rac.gamma[6], 0.07);
