@@ -3,9 +3,9 @@
 #include "uvms/scenario/run_log.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -180,20 +180,27 @@ void RunLog::write_csv(std::ostream& out) const {
   for (int c = 0; c < columns(); ++c) out << (c ? "," : "") << names_[c];
   out << '\n';
   // each value in the shortest form that reads back to the same double (std::to_chars: exact,
-  // and several times faster than printf's %.17g)
-  std::string line;
-  char buf[40];
+  // and several times faster than printf's %.17g), formatted straight into a reused chunk that
+  // goes to the stream when it could not take another row
+  constexpr std::size_t kMaxNumber = 32;  // the longest shortest form of a double has 24
+  const std::size_t row_bytes = static_cast<std::size_t>(columns()) * (kMaxNumber + 1) + 1;
+  std::vector<char> chunk(std::max<std::size_t>(std::size_t{1} << 16, row_bytes));
+  std::size_t used = 0;
   for (int r = 0; r < rows_; ++r) {
-    const double* v = row(r);
-    line.clear();
-    for (int c = 0; c < columns(); ++c) {
-      if (c) line += ',';
-      const std::to_chars_result res = std::to_chars(buf, buf + sizeof buf, v[c]);
-      line.append(buf, res.ptr);
+    if (chunk.size() - used < row_bytes) {
+      out.write(chunk.data(), static_cast<std::streamsize>(used));
+      used = 0;
     }
-    line += '\n';
-    out.write(line.data(), static_cast<std::streamsize>(line.size()));
+    const double* v = row(r);
+    char* p = chunk.data() + used;
+    for (int c = 0; c < columns(); ++c) {
+      if (c) *p++ = ',';
+      p = std::to_chars(p, p + kMaxNumber, v[c]).ptr;
+    }
+    *p++ = '\n';
+    used = static_cast<std::size_t>(p - chunk.data());
   }
+  out.write(chunk.data(), static_cast<std::streamsize>(used));
 }
 
 void RunLog::write_csv(const std::string& path) const {
