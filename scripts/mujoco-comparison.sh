@@ -27,7 +27,7 @@ echo "== whole process: uvms run case1 --quiet (40 s closed loop)"
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 if command -v hyperfine >/dev/null; then
-  hyperfine --warmup 1 --runs 10 "$build_dir/uvms run case1 --quiet --out $out"
+  hyperfine -N --warmup 2 --runs 15 "$build_dir/uvms run case1 --quiet --out $out"
 else
   for _ in 1 2 3 4 5; do /usr/bin/time -f '%e s wall, %U s user' \
     "$build_dir"/uvms run case1 --quiet --out "$out" >/dev/null; done
