@@ -11,6 +11,13 @@
 #include "uvms/scenario/runner.hpp"
 
 namespace uvms {
+namespace {
+
+// which side of the dead band a voltage is on: inside it (0 V), or beyond one of its edges; a
+// voltage only changes side by a jump, since the inverse curve skips the band
+int side(double v) { return (v > 0.0) - (v < 0.0); }
+
+}  // namespace
 
 TipDifference tip_difference(const RunLog& a, const RunLog& b, int rows) {
   const int n = rows < 0 ? std::min(a.rows(), b.rows()) : std::min({rows, a.rows(), b.rows()});
@@ -31,7 +38,7 @@ int first_dead_band_split(const std::vector<ControlCommand>& a,
   for (std::size_t k = 0; k < n; ++k) {
     const Eigen::VectorXd &va = a[k].voltages, &vb = b[k].voltages;
     for (Eigen::Index i = 0; i < std::min(va.size(), vb.size()); ++i) {
-      if ((va[i] == 0.0) != (vb[i] == 0.0)) return static_cast<int>(k);
+      if (side(va[i]) != side(vb[i])) return static_cast<int>(k);
     }
   }
   return -1;

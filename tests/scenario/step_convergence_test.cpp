@@ -44,7 +44,8 @@ TEST_P(DefaultStep, EndTipsMatchATenTimesFinerStep) {
 
 INSTANTIATE_TEST_SUITE_P(BuiltIn, DefaultStep, testing::Values("case1", "case2"));
 
-// the dead-band split: the first tick at which one run's voltage is zero and the other's not
+// the dead-band split: the first tick at which the runs' voltages of a thruster lie on different
+// sides of its dead band
 TEST(StepStudy, FindsTheFirstDeadBandSplit) {
   ControlCommand a(0, 3), b(0, 3);
   a.voltages << 0.0, 2.0, -1.5;
@@ -55,6 +56,9 @@ TEST(StepStudy, FindsTheFirstDeadBandSplit) {
   EXPECT_EQ(first_dead_band_split(x, y), 2);
   x[1].voltages[0] = 1.3;
   EXPECT_EQ(first_dead_band_split(x, y), 1);
+  // beyond opposite edges (the dead band's `edge` rounding jumps across it)
+  x[0].voltages[2] = 1.25;
+  EXPECT_EQ(first_dead_band_split(x, y), 0);
 }
 
 TEST(CommandReplay, ReproducesTheRecordedRunExactly) {

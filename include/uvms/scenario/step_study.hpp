@@ -33,7 +33,8 @@ struct TipDifference {
 TipDifference tip_difference(const RunLog& a, const RunLog& b, int rows = -1);
 
 /// The first tick at which two runs' commands put a thruster on different sides of its dead
-/// band (a zero voltage in one, a non-zero one in the other); -1 if there is none.
+/// band (0 V in one and beyond an edge in the other, or beyond opposite edges); -1 if there is
+/// none.
 int first_dead_band_split(const std::vector<ControlCommand>& a,
                           const std::vector<ControlCommand>& b);
 
