@@ -62,19 +62,6 @@ std::string_view integrator_name(Integrator method) {
   return method == Integrator::rk6 ? "rk6" : "rk4";
 }
 
-bool parse_integrator(std::string_view name, Integrator& method) {
-  if (name == "rk4") {
-    method = Integrator::rk4;
-  } else if (name == "rk6") {
-    method = Integrator::rk6;
-  } else {
-    return false;
-  }
-  return true;
-}
-
-int integrator_stages(Integrator method) { return tableau(method).stages; }
-
 RkWorkspace::RkWorkspace(const Model& model, int naux)
     : stage(model), aux(Eigen::VectorXd::Zero(naux)) {
   for (int i = 0; i < kMaxStages; ++i) {

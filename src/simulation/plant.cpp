@@ -83,10 +83,8 @@ void Plant::evaluate(double dt, const State& stage, const Eigen::VectorXd& aux, 
   u.head<6>() = thrusters_.base_wrench(stage.q0.toRotationMatrix(), dt);
   servos_.law(stage.phi_dot(), aux, u.tail(model_.njoints()), aux_dot);
   if (!watch_clamps_) return;
-  const Eigen::VectorXd& limit = servos_.torque_limits();
   for (int j = 0; j < model_.njoints(); ++j) {
-    const double tau = u[6 + j];
-    const signed char side = tau >= limit[j] ? 1 : (tau <= -limit[j] ? -1 : 0);
+    const auto side = static_cast<signed char>(servos_.clamp_side(j, u[6 + j]));
     if (dt == 0.0) {
       clamps_[j] = side;
     } else if (side != clamps_[j]) {

@@ -29,10 +29,6 @@ enum class Integrator {
 
 /// "rk4" or "rk6".
 std::string_view integrator_name(Integrator method);
-/// The method of that name; false for an unknown name.
-bool parse_integrator(std::string_view name, Integrator& method);
-/// The number of forward-dynamics evaluations of one step.
-int integrator_stages(Integrator method);
 
 /// Inputs evaluated at every stage.
 class StageInputs {

@@ -71,6 +71,12 @@ class JointServos {
   Eigen::VectorXd& integral() { return integral_; }
   const Eigen::VectorXd& integral() const { return integral_; }
 
+  /// Where a torque of joint j from law() sits: 1 clamped at +torque_limit, −1 at −torque_limit,
+  /// 0 inside the range.
+  int clamp_side(int j, double tau) const {
+    return tau >= torque_limit_[j] ? 1 : (tau <= -torque_limit_[j] ? -1 : 0);
+  }
+
   /// Per joint: whether the last torques() call clamped the torque to ±torque_limit.
   const std::vector<bool>& saturated() const { return saturated_; }
   /// Whether any joint was clamped in the last torques() call.
