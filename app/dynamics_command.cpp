@@ -94,9 +94,10 @@ void run_dynamics(const DynamicsOptions& opt) {
   if (!opt.u_file.empty()) u = load_u(opt.u_file, model.nv());
   if (u.size() == 0) u = Eigen::VectorXd::Zero(model.nv());
 
-  // eq. 13: M, bias and ζ̇; this leaves the kinematics, velocities, inertias and forces in data
+  // eq. 13: M, bias and ζ̇ through M, which is printed; this leaves the kinematics, velocities,
+  // inertias and forces in data
   Data data(model);
-  forward_dynamics(model, data, state, u);
+  forward_dynamics_crba(model, data, state, u);
   if (!data.zeta_dot.allFinite()) {
     throw std::runtime_error("the mass matrix is not positive definite at this state");
   }

@@ -1,4 +1,4 @@
-// Forward dynamics of eq. 13 by Cholesky of the mass matrix.
+// Forward dynamics of eq. 13 through the mass matrix and its tree LᵀDL factorization.
 #include "uvms/dynamics/forward_dynamics.hpp"
 
 #include <limits>
@@ -13,8 +13,8 @@
 
 namespace uvms {
 
-const Eigen::VectorXd& forward_dynamics(const Model& model, Data& data, const State& state,
-                                        const Eigen::Ref<const Eigen::VectorXd>& u) {
+const Eigen::VectorXd& forward_dynamics_crba(const Model& model, Data& data, const State& state,
+                                             const Eigen::Ref<const Eigen::VectorXd>& u) {
   detail::poses_and_velocities(model, data, state);
   body_inertias(model, data);
   external_forces(model, data);

@@ -1,24 +1,11 @@
 // Mass matrix by the composite-rigid-body algorithm, spatial inertias about the origin in Σ_I.
 #include "uvms/dynamics/mass_matrix.hpp"
 
+#include "spatial_inertia.hpp"
 #include "uvms/math/rotation.hpp"
 
 namespace uvms {
 namespace {
-
-// a body's spatial inertia about the inertial origin, [[M_T, −M_T r̃], [r̃ M_T, I_T − r̃ M_T r̃]]
-// (the CoM velocity is ṙ = v_O − r̃ ω), written block by block into I
-[[gnu::always_inline]] inline void spatial_inertia(const BodyData& bd, Mat6& I) {
-  // H = r̃ M_T column by column, and H r̃ row by row: (h r̃) = −(r × h)ᵀ for a row h
-  Mat3 H;
-  for (int c = 0; c < 3; ++c) H.col(c) = bd.r.cross(bd.M_T.col(c));
-  Mat3 Q = bd.I_T;
-  for (int c = 0; c < 3; ++c) Q.row(c) += bd.r.cross(Vec3(H.row(c).transpose())).transpose();
-  I.topLeftCorner<3, 3>() = bd.M_T;
-  I.topRightCorner<3, 3>() = H.transpose();
-  I.bottomLeftCorner<3, 3>() = H;
-  I.bottomRightCorner<3, 3>() = Q;
-}
 
 // joint j's column and row of M from its body's complete composite inertia: F = I_c S is the
 // subtree's momentum for a unit joint rate; M(j, a) = S_aᵀ F for the joints a on the path to the
@@ -59,7 +46,7 @@ namespace {
 const Eigen::MatrixXd& mass_matrix(const Model& model, Data& data) {
   // composite inertias: every inertia is about the same point, so subtrees just add; a joint's
   // column of M is ready once its subtree is summed
-  for (int i = 0; i < model.nbodies(); ++i) spatial_inertia(data.bodies[i], data.bodies[i].I_c);
+  for (int i = 0; i < model.nbodies(); ++i) detail::spatial_inertia(data.bodies[i], data.bodies[i].I_c);
   for (int j = model.njoints() - 1; j >= 0; --j) {
     mass_matrix_column(model, data, j, data.M);
     const int i = model.joints[j].body;

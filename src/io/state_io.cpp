@@ -83,7 +83,8 @@ class StateReader {
   void require_keys(std::initializer_list<const char*> allowed) const {
     std::string list;
     for (const char* key : allowed) list += (list.empty() ? "" : ", ") + std::string(key);
-    for (const auto& [key, value] : root_.items()) {
+    for (const auto& item : root_.items()) {
+      const std::string& key = item.key();
       if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
         fail(key, "unknown key (allowed: " + list + ")");
       }

@@ -28,7 +28,7 @@ State checked(const Model& model, const State& state) {
 const Data& static_dynamics(const Model& model, Data& data, const State& initial) {
   State rest = initial;
   rest.zeta.setZero();
-  forward_dynamics(model, data, rest, Eigen::VectorXd::Zero(model.nv()));
+  forward_dynamics_crba(model, data, rest, Eigen::VectorXd::Zero(model.nv()));
   return data;
 }
 

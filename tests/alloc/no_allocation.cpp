@@ -72,6 +72,7 @@ TEST_P(NoAllocation, PlantStepFunctionsAllocateNothing) {
   const long before = g_allocations.load();
   for (int k = 0; k < 10; ++k) {
     forward_dynamics(model, data, state, u);
+    forward_dynamics_crba(model, data, state, u);
     inverse_dynamics(model, data, state, zeta_dot);
     mass_matrix(model, data);
     momentum_matrices(model, data);

@@ -69,6 +69,38 @@ TEST_P(DynamicsOnModel, InverseDynamicsOfForwardDynamicsReturnsTheInput) {
   }
 }
 
+// the two forward dynamics: articulated bodies against the mass matrix's factorization, with
+// added mass, drag in a current, gravity and buoyancy, at states far from rest
+TEST_P(DynamicsOnModel, ArticulatedBodiesAgreeWithTheMassMatrix) {
+  Model model = test::load_test_model(GetParam());
+  model.environment.current = Vec3(-0.2, 0.1, 0.05);
+  Data data(model);
+  std::mt19937 rng(26);
+  for (int n = 0; n < 100; ++n) {
+    State s = test::random_state(model, rng);
+    s.zeta *= 3.0;
+    const Eigen::VectorXd u = test::random_input(model, rng);
+    const Eigen::VectorXd aba = forward_dynamics(model, data, s, u);
+    const Eigen::VectorXd crba = forward_dynamics_crba(model, data, s, u);
+    ASSERT_TRUE(aba.allFinite());
+    EXPECT_LT(test::relative_error(aba, crba), 1e-11) << "sample " << n;
+  }
+}
+
+// an inertia that is not positive definite (a negative added mass larger than the body's own)
+// gives NaN from both, not a number that looks like an answer
+TEST_P(DynamicsOnModel, ForwardDynamicsOfAnIndefiniteInertiaIsNaN) {
+  Model model = test::load_test_model(GetParam());
+  Body& last = model.bodies.back();
+  last.added_mass = -10.0 * (last.mass + 1.0) * Mat3::Identity();
+  Data data(model);
+  std::mt19937 rng(27);
+  const State s = test::random_state(model, rng);
+  const Eigen::VectorXd u = test::random_input(model, rng);
+  EXPECT_TRUE(forward_dynamics(model, data, s, u).array().isNaN().all());
+  EXPECT_TRUE(forward_dynamics_crba(model, data, s, u).array().isNaN().all());
+}
+
 // the momentum theorem ties eq. 8 to eq. 13: ṡ (a 5-point finite difference of s along the
 // simulated motion) equals the resultant external wrench about the inertial origin, with drag,
 // gravity, buoyancy, thrust and joint torques all acting
@@ -92,7 +124,7 @@ TEST_P(DynamicsOnModel, MomentumRateEqualsExternalWrench) {
   };
   for (int n = 0; n < 10; ++n) {
     State s = test::random_state(model, rng);
-    forward_dynamics(model, data, s, Eigen::VectorXd::Zero(model.nv()));
+    forward_dynamics_crba(model, data, s, Eigen::VectorXd::Zero(model.nv()));
     const Eigen::VectorXd u = test::random_input(model, rng, data.M);
     // follow the trajectory for a while first
     for (int k = 0; k < 200; ++k) rk4_step(model, data, work, s, u, 1e-3);
@@ -132,7 +164,7 @@ TEST_P(DynamicsOnModel, IdealFluidConservesMomentumAndEnergy) {
   State s = s0;
   Eigen::VectorXd u = Eigen::VectorXd::Zero(model.nv());
   Eigen::VectorXd phase(model.njoints()), amplitude(model.njoints());
-  forward_dynamics(model, data, s0, u);
+  forward_dynamics_crba(model, data, s0, u);
   for (int j = 0; j < model.njoints(); ++j) {
     phase[j] = test::uniform(rng, 0, 6.28);
     amplitude[j] = data.M(6 + j, 6 + j);
@@ -175,7 +207,7 @@ double error_ratio(const std::string& model_name, Integrator method, double clos
   RkWorkspace work(model);
   std::mt19937 rng(25);
   const State s0 = test::random_state(model, rng);
-  forward_dynamics(model, data, s0, Eigen::VectorXd::Zero(model.nv()));
+  forward_dynamics_crba(model, data, s0, Eigen::VectorXd::Zero(model.nv()));
   const Eigen::VectorXd u = test::random_input(model, rng, data.M);
   auto run = [&](double step) {
     State s = s0;

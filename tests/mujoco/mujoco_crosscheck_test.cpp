@@ -254,9 +254,11 @@ TEST_P(MujocoDynamics, RigidBodyDynamicsMatch) {
   double max_M = 0.0, max_bias = 0.0, max_zeta_dot = 0.0;
   for (int n = 0; n < kStates; ++n) {
     const State s = test::random_state(model, rng);
-    forward_dynamics(model, data, s, Eigen::VectorXd::Zero(model.nv()));
+    forward_dynamics_crba(model, data, s, Eigen::VectorXd::Zero(model.nv()));
     const Eigen::VectorXd u = test::random_input(model, rng, data.M);
-    forward_dynamics(model, data, s, u);
+    // ζ̇ by articulated bodies, then M, the bias and ζ̇ again through M
+    const Eigen::VectorXd zeta_dot_aba = forward_dynamics(model, data, s, u);
+    forward_dynamics_crba(model, data, s, u);
 
     // MuJoCo at the same state with the same generalized force, u_mj = Tᵀ u
     const Eigen::MatrixXd T = twin.T(s);
@@ -269,7 +271,8 @@ TEST_P(MujocoDynamics, RigidBodyDynamicsMatch) {
     const Eigen::VectorXd zeta_dot_mj = T * Eigen::Map<const Eigen::VectorXd>(d.qacc, m.nv);
     const double e_M = test::relative_error(data.M, M_mj);
     const double e_bias = test::relative_error(data.bias, bias_mj);
-    const double e_zeta_dot = test::relative_error(data.zeta_dot, zeta_dot_mj);
+    const double e_zeta_dot = std::max(test::relative_error(data.zeta_dot, zeta_dot_mj),
+                                       test::relative_error(zeta_dot_aba, zeta_dot_mj));
     EXPECT_LT(e_M, kTolerance) << "state " << n;
     EXPECT_LT(e_bias, kTolerance) << "state " << n;
     EXPECT_LT(e_zeta_dot, kTolerance) << "state " << n;

@@ -59,7 +59,7 @@ TEST(Plant, EachThrusterPairMovesTheVehicleAlongItsDirection) {
     Data data(plant.model());
     Eigen::VectorXd u = Eigen::VectorXd::Zero(model.nv());
     u.head<6>() = plant.thrusters().base_wrench(Mat3::Identity());
-    forward_dynamics(plant.model(), data, plant.state(), Eigen::VectorXd::Zero(model.nv()));
+    forward_dynamics_crba(plant.model(), data, plant.state(), Eigen::VectorXd::Zero(model.nv()));
     u.tail(model.njoints()) = data.bias.tail(model.njoints());  // the servos' holding torques
     const double a0 = forward_dynamics(plant.model(), data, plant.state(), u)[axis[p]];
     EXPECT_GT(a0, 0.0);

@@ -1,6 +1,15 @@
 #pragma once
 /// \file
-/// Forward dynamics of eq. 13: ζ̇ = M(q)⁻¹ (u − N(q, ζ) ζ − f_D), by Cholesky of M.
+/// Forward dynamics of eq. 13: ζ̇ = M(q)⁻¹ (u − N(q, ζ) ζ − f_D), by two algorithms that
+/// cross-check each other (tests/dynamics):
+///   - forward_dynamics: the articulated-body algorithm (Featherstone 1983) with every spatial
+///     quantity about the inertial origin in Σ_I, so that no frame transforms are needed between
+///     bodies. O(n), and it never forms M. The one the plant integrates.
+///   - forward_dynamics_crba: the mass matrix by the composite-rigid-body algorithm, the bias by
+///     the recursive Newton-Euler pass at ζ̇ = 0, and M's tree LᵀDL factorization. For callers
+///     that also want M or the bias.
+/// Both include added mass (in the bodies' spatial inertias) and drag, gravity and buoyancy
+/// (in the bias).
 
 #include <Eigen/Core>
 
@@ -10,9 +19,18 @@
 
 namespace uvms {
 
-/// ζ̇ for input u = [f_0; τ_0; τ_m] (Σ_I, τ_0 about r_0); result in data.zeta_dot. Leaves M, its
-/// Cholesky factor, the bias N ζ + f_D and all kinematics and forces of the state in data.
+/// ζ̇ for input u = [f_0; τ_0; τ_m] (Σ_I, τ_0 about r_0) by articulated bodies; result in
+/// data.zeta_dot (all NaN if an articulated inertia is not positive definite). Leaves the
+/// kinematics, inertias and forces of the state in data, and each body's articulated inertia,
+/// bias wrench and spatial acceleration; leaves data.M, data.L and data.bias alone.
+/// Allocates nothing.
 const Eigen::VectorXd& forward_dynamics(const Model& model, Data& data, const State& state,
                                         const Eigen::Ref<const Eigen::VectorXd>& u);
+
+/// The same ζ̇ through the mass matrix: leaves M, its tree factor L, the bias N ζ + f_D and
+/// all kinematics and forces of the state in data (ζ̇ all NaN if M is not positive definite).
+/// Allocates nothing.
+const Eigen::VectorXd& forward_dynamics_crba(const Model& model, Data& data, const State& state,
+                                             const Eigen::Ref<const Eigen::VectorXd>& u);
 
 }  // namespace uvms

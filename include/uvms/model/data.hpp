@@ -44,6 +44,15 @@ struct BodyData {
   Vec3 omega_dot = Vec3::Zero();  ///< ω̇_i
   Vec3 a = Vec3::Zero();          ///< r̈_i
   Vec6 f = Vec6::Zero();          ///< wrench the parent transmits to the subtree, about the origin
+
+  // forward_dynamics (articulated bodies), about the origin, [linear; angular]
+  Mat6 I_A = Mat6::Zero();  ///< articulated inertia of the subtree
+  Vec6 p_A = Vec6::Zero();  ///< its bias wrench (velocity products, minus external forces)
+  Vec6 c = Vec6::Zero();    ///< velocity-product acceleration φ̇ (V_parent × S) (links)
+  Vec6 U = Vec6::Zero();    ///< I_A S (links)
+  double D = 0.0;           ///< Sᵀ I_A S (links)
+  double u_A = 0.0;         ///< joint input minus Sᵀ p_A (links)
+  Vec6 A = Vec6::Zero();    ///< spatial acceleration [v̇_O; ω̇] of the point at the origin
 };
 
 /// Constants of one body that the step functions would otherwise recompute on every call,

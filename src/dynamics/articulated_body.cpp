@@ -1,0 +1,106 @@
+// Forward dynamics of eq. 13 by the articulated-body algorithm, every spatial quantity about
+// the inertial origin in Σ_I (Featherstone, Rigid Body Dynamics Algorithms, 2008, §7.3, in the
+// "fixed-base coordinates" of his §2.x: with one common point, no transforms between bodies).
+//
+// Spatial vectors are [linear; angular] about the origin: a body's velocity V = [v_O; ω] with
+// v_O = ṙ − ω × r the velocity of its point at the origin, a wrench [F; N] with N about the
+// origin, and I = [[M_T, −M_T r̃], [r̃ M_T, I_T − r̃ M_T r̃]] its spatial inertia, added mass
+// inside. The body's equation of motion is then f = I A + V ×* (I V) with A = V̇ its spatial
+// acceleration: the Kirchhoff equations of design §3, Munk moment included (the inertia moves
+// with the body however it is shaped). Each link's joint adds S φ̇ to its parent's velocity and
+// S φ̈ + c to its acceleration, c = φ̇ (V × S).
+#include <cassert>
+#include <limits>
+
+#include "../kinematics/poses_and_velocities.hpp"
+#include "../math/dense_ldlt.hpp"
+#include "spatial_inertia.hpp"
+#include "uvms/dynamics/forward_dynamics.hpp"
+#include "uvms/hydrodynamics/external_forces.hpp"
+#include "uvms/momentum/momentum.hpp"
+
+namespace uvms {
+namespace {
+
+// a body's bias wrench V ×* (I V) − f_ext from the 3 × 3 blocks: with the momentum
+// [P; L] = I V, P = M_T ṙ and L = r × P + I_T ω, V ×* [P; L] = [ω × P; ω × L + v_O × P]
+[[gnu::always_inline]] inline void bias_wrench(BodyData& bd) {
+  const Vec3 P = bd.M_T * bd.v;
+  const Vec3 L = bd.r.cross(P) + bd.I_T * bd.omega;
+  const Vec3 v_O = bd.v - bd.omega.cross(bd.r);
+  bd.p_A.head<3>() = bd.omega.cross(P) - bd.f_ext.head<3>();
+  bd.p_A.tail<3>() = bd.omega.cross(L) + v_O.cross(P) - bd.f_ext.tail<3>();
+}
+
+// a link's velocity-product acceleration c = φ̇ (V × S) (V × S = V_parent × S, as S × S = 0),
+// with V × [s_v; s_ω] = [ω × s_v + v_O × s_ω; ω × s_ω]
+[[gnu::always_inline]] inline void velocity_product(BodyData& bd) {
+  const Vec3 v_O = bd.v - bd.omega.cross(bd.r);
+  const Vec3 s_v = bd.S.head<3>(), s_w = bd.S.tail<3>();
+  bd.c.head<3>() = bd.qd * (bd.omega.cross(s_v) + v_O.cross(s_w));
+  bd.c.tail<3>() = bd.qd * bd.omega.cross(s_w);
+}
+
+// a link's subtree, articulated, handed to its parent: U = I_A S, D = Sᵀ U, u_A = τ − Sᵀ p_A;
+// the parent sees I_a = I_A − U Uᵀ/D and p_A + I_a c + U u_A/D (I_A is left holding I_a)
+[[gnu::always_inline]] inline void articulate(double tau, BodyData& bd, BodyData& parent) {
+  bd.U.noalias() = bd.I_A * bd.S;
+  bd.D = bd.S.dot(bd.U);
+  bd.u_A = tau - bd.S.dot(bd.p_A);
+  const Vec6 U_D = bd.U / bd.D;
+  bd.I_A.noalias() -= U_D * bd.U.transpose();
+  parent.I_A += bd.I_A;
+  parent.p_A.noalias() += bd.p_A + bd.I_A * bd.c + bd.u_A * U_D;
+}
+
+}  // namespace
+
+const Eigen::VectorXd& forward_dynamics(const Model& model, Data& data, const State& state,
+                                        const Eigen::Ref<const Eigen::VectorXd>& u) {
+  assert(u.size() == model.nv());
+  detail::poses_and_velocities(model, data, state);
+  body_inertias(model, data);
+  external_forces(model, data);
+  Eigen::VectorXd& zeta_dot = data.zeta_dot;
+
+  // each body alone
+  for (int i = 0; i < model.nbodies(); ++i) {
+    BodyData& bd = data.bodies[i];
+    detail::spatial_inertia(bd, bd.I_A);
+    bias_wrench(bd);
+    if (i > 0) velocity_product(bd);
+  }
+  // subtrees, from the leaves in
+  bool definite = true;
+  for (int j = model.njoints() - 1; j >= 0; --j) {
+    const int i = model.joints[j].body;
+    BodyData& bd = data.bodies[i];
+    articulate(u[6 + j], bd, data.bodies[model.bodies[i].parent]);
+    definite = definite && bd.D > 0.0;
+  }
+  // the vehicle: I_A A_0 = f_0 − p_A with f_0 = [f; τ + r_0 × f] the input about the origin,
+  // then ζ̇_0 from A_0 = [r̈_0 + r_0 × ω̇_0 + ṙ_0 × ω_0; ω̇_0]
+  BodyData& base = data.bodies[0];
+  const Vec3 f0 = u.head<3>();
+  base.A.head<3>() = f0 - base.p_A.head<3>();
+  base.A.tail<3>() = u.segment<3>(3) + base.p.cross(f0) - base.p_A.tail<3>();
+  if (!definite || !detail::dense_ldlt_solve(base.I_A, base.A)) {
+    zeta_dot.setConstant(std::numeric_limits<double>::quiet_NaN());
+    return zeta_dot;
+  }
+  const Vec3 omega_dot = base.A.tail<3>();
+  zeta_dot.head<3>() = base.A.head<3>() - base.p.cross(omega_dot) - base.v_p.cross(base.omega);
+  zeta_dot.segment<3>(3) = omega_dot;
+  // the links, from the vehicle out: φ̈ = (u_A − Uᵀ (A_parent + c))/D, A = A_parent + c + S φ̈
+  for (int j = 0; j < model.njoints(); ++j) {
+    const int i = model.joints[j].body;
+    BodyData& bd = data.bodies[i];
+    const Vec6 a = data.bodies[model.bodies[i].parent].A + bd.c;
+    const double qdd = (bd.u_A - bd.U.dot(a)) / bd.D;
+    bd.A = a + qdd * bd.S;
+    zeta_dot[6 + j] = qdd;
+  }
+  return zeta_dot;
+}
+
+}  // namespace uvms
