@@ -14,6 +14,7 @@
 
 #include "../kinematics/poses_and_velocities.hpp"
 #include "../math/dense_ldlt.hpp"
+#include "../math/lazy_cross.hpp"
 #include "spatial_inertia.hpp"
 #include "uvms/dynamics/forward_dynamics.hpp"
 #include "uvms/hydrodynamics/external_forces.hpp"
@@ -24,33 +25,37 @@ namespace {
 
 // a body's bias wrench V ×* (I V) − f_ext from the 3 × 3 blocks: with the momentum
 // [P; L] = I V, P = M_T ṙ and L = r × P + I_T ω, V ×* [P; L] = [ω × P; ω × L + v_O × P]
+// (cross products and products inside sums lazy: see lazy_cross.hpp)
 [[gnu::always_inline]] inline void bias_wrench(BodyData& bd) {
+  using detail::lazy_cross;
   const Vec3 P = bd.M_T * bd.v;
-  const Vec3 L = bd.r.cross(P) + bd.I_T * bd.omega;
-  const Vec3 v_O = bd.v - bd.omega.cross(bd.r);
-  bd.p_A.head<3>() = bd.omega.cross(P) - bd.f_ext.head<3>();
-  bd.p_A.tail<3>() = bd.omega.cross(L) + v_O.cross(P) - bd.f_ext.tail<3>();
+  const Vec3 L = lazy_cross(bd.r, P) + bd.I_T.lazyProduct(bd.omega);
+  const Vec3 v_O = bd.v - lazy_cross(bd.omega, bd.r);
+  bd.p_A.head<3>() = lazy_cross(bd.omega, P) - bd.f_ext.head<3>();
+  bd.p_A.tail<3>() = lazy_cross(bd.omega, L) + lazy_cross(v_O, P) - bd.f_ext.tail<3>();
 }
 
 // a link's velocity-product acceleration c = φ̇ (V × S) (V × S = V_parent × S, as S × S = 0),
 // with V × [s_v; s_ω] = [ω × s_v + v_O × s_ω; ω × s_ω]
 [[gnu::always_inline]] inline void velocity_product(BodyData& bd) {
-  const Vec3 v_O = bd.v - bd.omega.cross(bd.r);
+  using detail::lazy_cross;
+  const Vec3 v_O = bd.v - lazy_cross(bd.omega, bd.r);
   const Vec3 s_v = bd.S.head<3>(), s_w = bd.S.tail<3>();
-  bd.c.head<3>() = bd.qd * (bd.omega.cross(s_v) + v_O.cross(s_w));
-  bd.c.tail<3>() = bd.qd * bd.omega.cross(s_w);
+  bd.c.head<3>() = bd.qd * (lazy_cross(bd.omega, s_v) + lazy_cross(v_O, s_w));
+  bd.c.tail<3>() = bd.qd * lazy_cross(bd.omega, s_w);
 }
 
 // a link's subtree, articulated, handed to its parent: U = I_A S, D = Sᵀ U, u_A = τ − Sᵀ p_A;
-// the parent sees I_a = I_A − U Uᵀ/D and p_A + I_a c + U u_A/D (I_A is left holding I_a)
+// the parent sees I_a = I_A − U Uᵀ/D and p_A + I_a c + U u_A/D = p_A + I_A c + U (u_A − Uᵀ c)/D.
+// I_a goes straight into the parent's sum, column by column: a temporary I_a stored in columns
+// and read back whole would stall the store-to-load forwarding
 [[gnu::always_inline]] inline void articulate(double tau, BodyData& bd, BodyData& parent) {
   bd.U.noalias() = bd.I_A * bd.S;
   bd.D = bd.S.dot(bd.U);
   bd.u_A = tau - bd.S.dot(bd.p_A);
-  const Vec6 U_D = bd.U / bd.D;
-  bd.I_A.noalias() -= U_D * bd.U.transpose();
-  parent.I_A += bd.I_A;
-  parent.p_A.noalias() += bd.p_A + bd.I_A * bd.c + bd.u_A * U_D;
+  const Vec6 U_D = (1.0 / bd.D) * bd.U;
+  for (int c = 0; c < 6; ++c) parent.I_A.col(c) += bd.I_A.col(c) - bd.U[c] * U_D;
+  parent.p_A.noalias() += bd.p_A + bd.I_A * bd.c + (bd.u_A - bd.U.dot(bd.c)) * U_D;
 }
 
 }  // namespace
@@ -63,8 +68,9 @@ const Eigen::VectorXd& forward_dynamics(const Model& model, Data& data, const St
   external_forces(model, data);
   Eigen::VectorXd& zeta_dot = data.zeta_dot;
 
-  // each body alone
-  for (int i = 0; i < model.nbodies(); ++i) {
+  // each body alone, the last first: the backward sweep then reads the inertia written longest
+  // ago first (one it read right after the stores would stall their forwarding)
+  for (int i = model.nbodies() - 1; i >= 0; --i) {
     BodyData& bd = data.bodies[i];
     detail::spatial_inertia(bd, bd.I_A);
     bias_wrench(bd);
@@ -83,13 +89,14 @@ const Eigen::VectorXd& forward_dynamics(const Model& model, Data& data, const St
   BodyData& base = data.bodies[0];
   const Vec3 f0 = u.head<3>();
   base.A.head<3>() = f0 - base.p_A.head<3>();
-  base.A.tail<3>() = u.segment<3>(3) + base.p.cross(f0) - base.p_A.tail<3>();
+  base.A.tail<3>() = u.segment<3>(3) + detail::lazy_cross(base.p, f0) - base.p_A.tail<3>();
   if (!definite || !detail::dense_ldlt_solve(base.I_A, base.A)) {
     zeta_dot.setConstant(std::numeric_limits<double>::quiet_NaN());
     return zeta_dot;
   }
   const Vec3 omega_dot = base.A.tail<3>();
-  zeta_dot.head<3>() = base.A.head<3>() - base.p.cross(omega_dot) - base.v_p.cross(base.omega);
+  zeta_dot.head<3>() = base.A.head<3>() - detail::lazy_cross(base.p, omega_dot) -
+                       detail::lazy_cross(base.v_p, base.omega);
   zeta_dot.segment<3>(3) = omega_dot;
   // the links, from the vehicle out: φ̈ = (u_A − Uᵀ (A_parent + c))/D, A = A_parent + c + S φ̈
   for (int j = 0; j < model.njoints(); ++j) {

@@ -2,22 +2,30 @@
 // A body's spatial inertia about the inertial origin from its M_T, I_T and CoM, shared by the
 // mass matrix and the articulated-body forward dynamics. Internal header.
 
+#include "../math/lazy_cross.hpp"
 #include "uvms/model/data.hpp"
 
 namespace uvms::detail {
 
 // a body's spatial inertia about the inertial origin, [[M_T, −M_T r̃], [r̃ M_T, I_T − r̃ M_T r̃]]
-// (the CoM velocity is ṙ = v_O − r̃ ω), written block by block into I
+// (the CoM velocity is ṙ = v_O − r̃ ω), written block by block into I. With G = M_T r̃ (M_T is
+// symmetric, so r̃ M_T = −Gᵀ), all in columns: G's column c is M_T (r × e_c), and column c of
+// I_T − r̃ G is I_T's minus r × (G's column c). (Nothing is copied to be updated in parts: a
+// copy stored whole and read back in parts stalls the store-to-load forwarding.)
 [[gnu::always_inline]] inline void spatial_inertia(const BodyData& bd, Mat6& I) {
-  // H = r̃ M_T column by column, and H r̃ row by row: (h r̃) = −(r × h)ᵀ for a row h
-  Mat3 H;
-  for (int c = 0; c < 3; ++c) H.col(c) = bd.r.cross(bd.M_T.col(c));
-  Mat3 Q = bd.I_T;
-  for (int c = 0; c < 3; ++c) Q.row(c) += bd.r.cross(Vec3(H.row(c).transpose())).transpose();
-  I.topLeftCorner<3, 3>() = bd.M_T;
-  I.topRightCorner<3, 3>() = H.transpose();
-  I.bottomLeftCorner<3, 3>() = H;
-  I.bottomRightCorner<3, 3>() = Q;
+  const Vec3& r = bd.r;
+  const Mat3& M = bd.M_T;
+  Mat3 G;
+  G.col(0) = r.z() * M.col(1) - r.y() * M.col(2);
+  G.col(1) = r.x() * M.col(2) - r.z() * M.col(0);
+  G.col(2) = r.y() * M.col(0) - r.x() * M.col(1);
+  I.topLeftCorner<3, 3>() = M;
+  I.topRightCorner<3, 3>() = -G;
+  I.bottomLeftCorner<3, 3>() = -G.transpose();
+  for (int c = 0; c < 3; ++c) {
+    const Vec3 g = G.col(c);
+    I.block<3, 1>(3, 3 + c) = bd.I_T.col(c) - lazy_cross(r, g);
+  }
 }
 
 }  // namespace uvms::detail
