@@ -15,6 +15,10 @@ option(UVMS_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 # -march=native is part of the library's interface: Eigen's fixed-size types in the public
 # structs must have the same alignment in the library and in every program that uses it.
 option(UVMS_NATIVE "Compile for this machine's CPU (exported to consumers)" ON)
+# A static uvms tool starts in about a third of the time (no dynamic loading and relocation: on a
+# virtual machine whose page faults cost ~10 µs, 3-4 ms of a 45 ms case 1 run; bench/README.md).
+# It links yaml-cpp's archive (libyaml-cpp-dev ships it) into the library for every program.
+option(UVMS_STATIC_APP "Link the uvms command-line tool statically" ON)
 # MuJoCo is only for the independent-engine checks (tests/mujoco, bench/mujoco_bench.cpp): the
 # library and the tool never link it.
 option(UVMS_WITH_MUJOCO "Build the MuJoCo cross-check tests and benchmarks (needs libmujoco-dev)" ON)
@@ -68,7 +72,16 @@ target_include_directories(uvms PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(uvms PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+set(UVMS_YAML_CPP yaml-cpp)
+if(UVMS_BUILD_APP AND UVMS_STATIC_APP)
+  find_library(UVMS_YAML_CPP_ARCHIVE NAMES libyaml-cpp.a)
+  if(NOT UVMS_YAML_CPP_ARCHIVE)
+    message(FATAL_ERROR "UVMS_STATIC_APP needs yaml-cpp's static archive libyaml-cpp.a "
+      "(libyaml-cpp-dev); configure with -DUVMS_STATIC_APP=OFF to link the tool dynamically")
+  endif()
+  set(UVMS_YAML_CPP ${UVMS_YAML_CPP_ARCHIVE})
+endif()
+target_link_libraries(uvms PUBLIC Eigen3::Eigen PRIVATE ${UVMS_YAML_CPP} nlohmann_json::nlohmann_json)
 target_compile_features(uvms PUBLIC cxx_std_20)
 target_compile_options(uvms PRIVATE -Wall -Wextra -Wpedantic)
 if(UVMS_NATIVE)
@@ -84,6 +97,9 @@ if(UVMS_BUILD_APP)
   set_target_properties(uvms_app PROPERTIES OUTPUT_NAME uvms)
   target_link_libraries(uvms_app PRIVATE uvms::uvms CLI11::CLI11 nlohmann_json::nlohmann_json)
   target_compile_options(uvms_app PRIVATE -Wall -Wextra -Wpedantic)
+  if(UVMS_STATIC_APP)
+    target_link_options(uvms_app PRIVATE -static)
+  endif()
   install(TARGETS uvms_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   # `uvms plot` runs this script, found at <bin>/../share/uvms/uvms_plot.py
   install(PROGRAMS scripts/uvms_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/uvms)
