@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "uvms/scenario/csv_stream.hpp"
 #include "uvms/scenario/runner.hpp"
 #include "uvms/scenario/scenario.hpp"
 
@@ -102,14 +103,26 @@ void run(const RunOptions& opt) {
   // progress on a terminal only: a line rewritten in place
   const bool show_progress = !opt.quiet && isatty(fileno(stderr));
   const auto start = std::chrono::steady_clock::now();
-  const RunLog log = run_scenario(sc, [&](double t) {
-    if (show_progress) std::fprintf(stderr, "\r  t = %5.1f / %.1f s", t, sc.duration);
-  });
+  // log.csv is written while the run goes on, by a thread of its own
+  std::unique_ptr<CsvStream> csv;
+  const RunLog log = run_scenario(
+      sc,
+      [&](double t) {
+        if (show_progress) std::fprintf(stderr, "\r  t = %5.1f / %.1f s", t, sc.duration);
+      },
+      [&](const RunLog& l, int row) {
+        if (!csv) csv = std::make_unique<CsvStream>(out + "/log.csv", l.names());
+        csv->push(l.row(row));
+      });
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (show_progress) std::fprintf(stderr, "\r  t = %5.1f / %.1f s\n", sc.duration, sc.duration);
 
-  log.write_csv(out + "/log.csv");
+  if (csv) {
+    csv->finish();
+  } else {
+    log.write_csv(out + "/log.csv");
+  }
   const RunSummary summary = log.summarize(sc.bands, settings_json(sc, opt).dump());
   summary.write_json(out + "/summary.json");
 

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -16,6 +15,8 @@
 #include <ostream>
 #include <set>
 #include <stdexcept>
+
+#include "csv_format.hpp"
 
 namespace uvms {
 
@@ -177,13 +178,10 @@ int RunLog::column(std::string_view name) const {
 }
 
 void RunLog::write_csv(std::ostream& out) const {
-  for (int c = 0; c < columns(); ++c) out << (c ? "," : "") << names_[c];
-  out << '\n';
-  // each value in the shortest form that reads back to the same double (std::to_chars: exact,
-  // and several times faster than printf's %.17g), formatted straight into a reused chunk that
-  // goes to the stream when it could not take another row
-  constexpr std::size_t kMaxNumber = 32;  // the longest shortest form of a double has 24
-  const std::size_t row_bytes = static_cast<std::size_t>(columns()) * (kMaxNumber + 1) + 1;
+  out << detail::csv_header(names_);
+  // formatted straight into a reused chunk that goes to the stream when it could not take
+  // another row
+  const std::size_t row_bytes = detail::csv_row_bytes(columns());
   std::vector<char> chunk(std::max<std::size_t>(std::size_t{1} << 16, row_bytes));
   std::size_t used = 0;
   for (int r = 0; r < rows_; ++r) {
@@ -191,14 +189,8 @@ void RunLog::write_csv(std::ostream& out) const {
       out.write(chunk.data(), static_cast<std::streamsize>(used));
       used = 0;
     }
-    const double* v = row(r);
-    char* p = chunk.data() + used;
-    for (int c = 0; c < columns(); ++c) {
-      if (c) *p++ = ',';
-      p = std::to_chars(p, p + kMaxNumber, v[c]).ptr;
-    }
-    *p++ = '\n';
-    used = static_cast<std::size_t>(p - chunk.data());
+    char* end = detail::format_csv_row(row(r), columns(), chunk.data() + used);
+    used = static_cast<std::size_t>(end - chunk.data());
   }
   out.write(chunk.data(), static_cast<std::streamsize>(used));
 }

@@ -92,12 +92,13 @@ std::unique_ptr<Controller> make_controller(const Scenario& sc) {
                         TipTrajectory(tip_positions(sc.model, initial_state(sc)), sc.trajectory));
 }
 
-RunLog run_scenario(const Scenario& sc, const ProgressFn& progress) {
+RunLog run_scenario(const Scenario& sc, const ProgressFn& progress, const RowFn& on_row) {
   std::unique_ptr<Controller> controller = make_controller(sc);
-  return run_scenario(sc, *controller, progress);
+  return run_scenario(sc, *controller, progress, on_row);
 }
 
-RunLog run_scenario(const Scenario& sc, Controller& controller, const ProgressFn& progress) {
+RunLog run_scenario(const Scenario& sc, Controller& controller, const ProgressFn& progress,
+                    const RowFn& on_row) {
   const double h = sc.step, T = sc.controller.period;
   const long steps_per_tick = std::lround(T / h);
   const long delay_steps = std::lround(sc.controller.delay / h);
@@ -134,6 +135,7 @@ RunLog run_scenario(const Scenario& sc, Controller& controller, const ProgressFn
       }
       forward_kinematics(plant.model(), truth, plant.state());
       record(log, t, plant, truth, trajectory, sc, cmd, joint_clamped);
+      if (on_row) on_row(log, log.rows() - 1);
       joint_clamped.setZero();
       if (progress && k % 20 == 0) progress(t);
     }

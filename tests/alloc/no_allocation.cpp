@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <new>
@@ -20,6 +21,7 @@
 #include "uvms/hydrodynamics/external_forces.hpp"
 #include "uvms/kinematics/kinematics.hpp"
 #include "uvms/momentum/momentum.hpp"
+#include "uvms/scenario/csv_stream.hpp"
 #include "uvms/scenario/run_log.hpp"
 #include "uvms/scenario/runner.hpp"
 #include "uvms/scenario/scenario.hpp"
@@ -144,6 +146,20 @@ TEST_P(NoAllocation, RunLogAppendAllocatesNothing) {
   }
   EXPECT_EQ(g_allocations.load() - before, 0);
   EXPECT_EQ(log.rows(), 801);
+}
+
+// log.csv streamed during the run: pushing rows allocates nothing, nor does the writer thread
+TEST_P(NoAllocation, CsvStreamPushAllocatesNothing) {
+  const Model model = test::load_test_model(GetParam());
+  RunLog log(model, JointCommandUnit::kRate, 40.0, 0.05);
+  for (int k = 0; k < log.capacity(); ++k) log.append()[0] = k * 0.05;
+  const std::string path = ::testing::TempDir() + "uvms_alloc_stream.csv";
+  CsvStream csv(path, log.names());
+  const long before = g_allocations.load();
+  for (int k = 0; k < log.rows(); ++k) csv.push(log.row(k));
+  csv.finish();
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  std::remove(path.c_str());
 }
 
 INSTANTIATE_TEST_SUITE_P(AllModels, NoAllocation, ::testing::ValuesIn(test::test_model_names()));

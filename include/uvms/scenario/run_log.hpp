@@ -134,7 +134,9 @@ class RunLog {
   /// those are unique, otherwise each name with its first letter upper-cased (tipRight).
   const std::string& arm_tag(int arm) const { return arm_tags_[arm]; }
 
-  /// log.csv: a header row of the column names, then one line per row, numbers as %.17g.
+  /// log.csv: a header row of the column names, then one line per row, each number in the
+  /// shortest form that reads back to the same double. (CsvStream writes the same bytes while
+  /// the log is being filled.)
   void write_csv(std::ostream& out) const;
   /// Throws std::runtime_error if `path` cannot be written.
   void write_csv(const std::string& path) const;

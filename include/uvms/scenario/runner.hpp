@@ -16,18 +16,23 @@ namespace uvms {
 /// Called now and then with the simulated time, s (for progress reports).
 using ProgressFn = std::function<void(double t)>;
 
+/// Called with the log and the index of each row as soon as the row is complete (e.g. to hand it
+/// to a CsvStream, which writes log.csv while the run goes on).
+using RowFn = std::function<void(const RunLog& log, int row)>;
+
 /// The scenario's controller (RAC or the kinematic baseline) with its tip trajectory from the
 /// initial state.
 std::unique_ptr<Controller> make_controller(const Scenario& scenario);
 
 /// Runs the scenario and returns its log: one row per controller tick, with the plant's true
 /// state (errors are desired minus true).
-RunLog run_scenario(const Scenario& scenario, const ProgressFn& progress = {});
+RunLog run_scenario(const Scenario& scenario, const ProgressFn& progress = {},
+                    const RowFn& on_row = {});
 
 /// The same loop with `controller` in place of the scenario's (e.g. a CommandRecorder around
 /// one, or a CommandReplay); the scenario's controller settings still give the period, the
 /// delay and the log's joint-command unit.
 RunLog run_scenario(const Scenario& scenario, Controller& controller,
-                    const ProgressFn& progress = {});
+                    const ProgressFn& progress = {}, const RowFn& on_row = {});
 
 }  // namespace uvms
