@@ -54,6 +54,20 @@ void BM_ForwardDynamics(benchmark::State& st) {
 }
 BENCHMARK(BM_ForwardDynamics);
 
+// the same ζ̇ through the mass matrix (composite inertias, bias pass, tree LᵀDL), which callers
+// that want M or the bias use
+void BM_ForwardDynamicsCrba(benchmark::State& st) {
+  Fixture& f = fixture();
+  size_t n = 0;
+  for (auto _ : st) {
+    const size_t k = n++ % kStates;
+    benchmark::DoNotOptimize(
+        uvms::forward_dynamics_crba(f.model, f.data, f.states[k], f.inputs[k]).data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_ForwardDynamicsCrba);
+
 void BM_ForwardDynamicsNoDrag(benchmark::State& st) {
   Fixture& f = fixture();
   uvms::Model model = f.model;
@@ -65,7 +79,8 @@ BENCHMARK(BM_ForwardDynamicsNoDrag);
 void BM_Rk4Step(benchmark::State& st) { uvms::bench::time_rk4_step(st, fixture(), 1e-3); }
 BENCHMARK(BM_Rk4Step);
 
-// the stages of forward dynamics, to show where its time goes
+// the stages of forward dynamics, to show where its time goes: kinematics, body inertias,
+// external forces, then the articulated bodies
 void BM_StageKinematics(benchmark::State& st) {
   Fixture& f = fixture();
   size_t n = 0;
@@ -104,6 +119,23 @@ void BM_StageExternalForces(benchmark::State& st) {
 }
 BENCHMARK(BM_StageExternalForces);
 
+// the articulated-body passes: spatial inertias and bias wrenches, subtrees inwards, the
+// vehicle's 6 × 6 solve, accelerations outwards (the last stage of forward_dynamics)
+void BM_StageArticulatedBodies(benchmark::State& st) {
+  Fixture& f = fixture();
+  const uvms::State& s = f.states[3];
+  uvms::forward_kinematics(f.model, f.data, s);
+  uvms::forward_velocities(f.model, f.data, s);
+  uvms::body_inertias(f.model, f.data);
+  uvms::external_forces(f.model, f.data);
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(uvms::articulated_bodies(f.model, f.data, f.inputs[3]).data());
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_StageArticulatedBodies);
+
+// the mass-matrix route's stages: bias pass, composite inertias, factorization and solve
 void BM_StageBias(benchmark::State& st) {
   Fixture& f = fixture();
   const uvms::State& s = f.states[3];

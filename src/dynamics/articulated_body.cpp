@@ -62,10 +62,15 @@ namespace {
 
 const Eigen::VectorXd& forward_dynamics(const Model& model, Data& data, const State& state,
                                         const Eigen::Ref<const Eigen::VectorXd>& u) {
-  assert(u.size() == model.nv());
   detail::poses_and_velocities(model, data, state);
   body_inertias(model, data);
   external_forces(model, data);
+  return articulated_bodies(model, data, u);
+}
+
+const Eigen::VectorXd& articulated_bodies(const Model& model, Data& data,
+                                          const Eigen::Ref<const Eigen::VectorXd>& u) {
+  assert(u.size() == model.nv());
   Eigen::VectorXd& zeta_dot = data.zeta_dot;
 
   // each body alone, the last first: the backward sweep then reads the inertia written longest

@@ -27,6 +27,11 @@ namespace uvms {
 const Eigen::VectorXd& forward_dynamics(const Model& model, Data& data, const State& state,
                                         const Eigen::Ref<const Eigen::VectorXd>& u);
 
+/// The articulated-body passes alone, on the kinematics, body inertias and external forces
+/// already in data (forward_dynamics without its first three stages); same result and contract.
+const Eigen::VectorXd& articulated_bodies(const Model& model, Data& data,
+                                          const Eigen::Ref<const Eigen::VectorXd>& u);
+
 /// The same ζ̇ through the mass matrix: leaves M, its tree factor L, the bias N ζ + f_D and
 /// all kinematics and forces of the state in data (ζ̇ all NaN if M is not positive definite).
 /// Allocates nothing.
