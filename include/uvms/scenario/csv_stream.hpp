@@ -28,7 +28,7 @@ class CsvStream {
   /// Rows the stream holds for the writer; push() waits only when the writer is this far behind.
   static constexpr int kBufferRows = 128;
   /// The writer wakes for every this many rows (and at finish()).
-  static constexpr int kBatchRows = 16;
+  static constexpr int kBatchRows = 64;
 
   /// Creates (truncates) `path`, writes the header of the column `names` and starts the writer.
   /// Throws std::invalid_argument without columns, std::runtime_error if `path` cannot be opened.
