@@ -34,7 +34,8 @@ struct ControllerFixture {
     const int steps = static_cast<int>(std::lround(sc.controller.period / sc.step));
     for (int k = 0; k < 40; ++k) {
       measurements.push_back(plant.sensors().measurement());
-      const uvms::ControlCommand& cmd = rac.update(measurements.back(), k, k * sc.controller.period);
+      const uvms::ControlCommand& cmd =
+          rac.update(measurements.back(), k, k * sc.controller.period);
       plant.thrusters().set_voltages(cmd.voltages);
       plant.servos().set_velocity_commands(cmd.joint);
       for (int n = 0; n < steps; ++n) plant.step(sc.step, sc.integrator);

@@ -119,15 +119,22 @@ void BM_StageExternalForces(benchmark::State& st) {
 }
 BENCHMARK(BM_StageExternalForces);
 
-// the articulated-body passes: spatial inertias and bias wrenches, subtrees inwards, the
-// vehicle's 6 × 6 solve, accelerations outwards (the last stage of forward_dynamics)
-void BM_StageArticulatedBodies(benchmark::State& st) {
+// the fixture's workspace holding everything of one state that the last stages start from:
+// kinematics, velocities, body inertias and external forces
+Fixture& fixture_before_the_passes() {
   Fixture& f = fixture();
   const uvms::State& s = f.states[3];
   uvms::forward_kinematics(f.model, f.data, s);
   uvms::forward_velocities(f.model, f.data, s);
   uvms::body_inertias(f.model, f.data);
   uvms::external_forces(f.model, f.data);
+  return f;
+}
+
+// the articulated-body passes: spatial inertias and bias wrenches, subtrees inwards, the
+// vehicle's 6 × 6 solve, accelerations outwards (the last stage of forward_dynamics)
+void BM_StageArticulatedBodies(benchmark::State& st) {
+  Fixture& f = fixture_before_the_passes();
   for (auto _ : st) {
     benchmark::DoNotOptimize(uvms::articulated_bodies(f.model, f.data, f.inputs[3]).data());
     benchmark::ClobberMemory();
@@ -137,12 +144,7 @@ BENCHMARK(BM_StageArticulatedBodies);
 
 // the mass-matrix route's stages: bias pass, composite inertias, factorization and solve
 void BM_StageBias(benchmark::State& st) {
-  Fixture& f = fixture();
-  const uvms::State& s = f.states[3];
-  uvms::forward_kinematics(f.model, f.data, s);
-  uvms::forward_velocities(f.model, f.data, s);
-  uvms::body_inertias(f.model, f.data);
-  uvms::external_forces(f.model, f.data);
+  Fixture& f = fixture_before_the_passes();
   for (auto _ : st) {
     uvms::bias_pass(f.model, f.data);
     benchmark::ClobberMemory();

@@ -1,6 +1,6 @@
-// Forward dynamics of eq. 13 by the articulated-body algorithm, every spatial quantity about
-// the inertial origin in Σ_I (Featherstone, Rigid Body Dynamics Algorithms, 2008, §7.3, in the
-// "fixed-base coordinates" of his §2.x: with one common point, no transforms between bodies).
+// Forward dynamics of eq. 13 by the articulated-body algorithm (Featherstone, Rigid Body Dynamics
+// Algorithms, 2008, ch. 7) with every spatial quantity in Σ_I about the inertial origin: with one
+// frame and one point for all bodies, no transforms between bodies.
 //
 // Spatial vectors are [linear; angular] about the origin: a body's velocity V = [v_O; ω] with
 // v_O = ṙ − ω × r the velocity of its point at the origin, a wrench [F; N] with N about the
@@ -73,8 +73,8 @@ const Eigen::VectorXd& articulated_bodies(const Model& model, Data& data,
   assert(u.size() == model.nv());
   Eigen::VectorXd& zeta_dot = data.zeta_dot;
 
-  // each body alone, the last first: the backward sweep then reads the inertia written longest
-  // ago first (one it read right after the stores would stall their forwarding)
+  // each body alone, the last first (the backward sweep then starts on the inertia written
+  // longest ago)
   for (int i = model.nbodies() - 1; i >= 0; --i) {
     BodyData& bd = data.bodies[i];
     detail::spatial_inertia(bd, bd.I_A);

@@ -46,7 +46,9 @@ namespace {
 const Eigen::MatrixXd& mass_matrix(const Model& model, Data& data) {
   // composite inertias: every inertia is about the same point, so subtrees just add; a joint's
   // column of M is ready once its subtree is summed
-  for (int i = 0; i < model.nbodies(); ++i) detail::spatial_inertia(data.bodies[i], data.bodies[i].I_c);
+  for (int i = 0; i < model.nbodies(); ++i) {
+    detail::spatial_inertia(data.bodies[i], data.bodies[i].I_c);
+  }
   for (int j = model.njoints() - 1; j >= 0; --j) {
     mass_matrix_column(model, data, j, data.M);
     const int i = model.joints[j].body;

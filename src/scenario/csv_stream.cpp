@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cassert>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -19,7 +20,9 @@ void write_all(int fd, const char* data, std::size_t size, const std::string& pa
   while (size > 0) {
     const ssize_t n = ::write(fd, data, size);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) throw std::runtime_error("error while writing " + path + ": " + std::strerror(errno));
+    if (n <= 0) {
+      throw std::runtime_error("error while writing " + path + ": " + std::strerror(errno));
+    }
     data += n;
     size -= static_cast<std::size_t>(n);
   }
@@ -37,11 +40,11 @@ CsvStream::CsvStream(const std::string& path, const std::vector<std::string>& na
   try {
     const std::string header = detail::csv_header(names);
     write_all(fd_, header.data(), header.size(), path_);
+    writer_ = std::thread([this] { writer_loop(); });
   } catch (...) {
     ::close(fd_);
     throw;
   }
-  writer_ = std::thread([this] { writer_loop(); });
 }
 
 CsvStream::~CsvStream() {
@@ -53,11 +56,13 @@ CsvStream::~CsvStream() {
 }
 
 void CsvStream::push(const double* row) {
+  assert(!finished_);
   const std::int64_t head = head_.load(std::memory_order_relaxed);
   if (head - tail_.load(std::memory_order_acquire) == kBufferRows) {
     std::unique_lock<std::mutex> lock(mutex_);
     rows_ready_.notify_one();
-    room_ready_.wait(lock, [&] { return head - tail_.load(std::memory_order_acquire) < kBufferRows; });
+    room_ready_.wait(lock,
+                     [&] { return head - tail_.load(std::memory_order_acquire) < kBufferRows; });
   }
   const std::size_t slot = static_cast<std::size_t>(head % kBufferRows) * columns_;
   std::copy(row, row + columns_, buffer_.data() + slot);

@@ -38,8 +38,8 @@ class CsvStream {
   /// finish(), with an error lost.
   ~CsvStream();
 
-  /// Copies one complete row (as many entries as names) for the writer. Allocates nothing, nor
-  /// does the writer (after an error, only its report).
+  /// Copies one complete row (as many entries as names) for the writer; not after finish().
+  /// Allocates nothing, nor does the writer (after an error, only its report).
   void push(const double* row);
 
   /// Writes the rows not yet written, closes the file and stops the writer (once; later calls
@@ -55,7 +55,7 @@ class CsvStream {
   std::string path_;
   int columns_ = 0;
   std::vector<double> buffer_;  // kBufferRows rows, a ring
-  std::vector<char> chunk_;     // the writer's formatted rows, written when it could not take another
+  std::vector<char> chunk_;     // the writer's formatted rows, written out when full
   int fd_ = -1;
 
   // rows [tail_, head_) are in the buffer, not yet written; head_ moves in push(), tail_ in the
