@@ -153,7 +153,7 @@ TEST_P(NoAllocation, CsvStreamPushAllocatesNothing) {
   const Model model = test::load_test_model(GetParam());
   RunLog log(model, JointCommandUnit::kRate, 40.0, 0.05);
   for (int k = 0; k < log.capacity(); ++k) log.append()[0] = k * 0.05;
-  const std::string path = ::testing::TempDir() + "uvms_alloc_stream.csv";
+  const std::string path = ::testing::TempDir() + "uvms_alloc_stream_" + GetParam() + ".csv";
   CsvStream csv(path, log.names());
   const long before = g_allocations.load();
   for (int k = 0; k < log.rows(); ++k) csv.push(log.row(k));

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <csignal>
@@ -29,8 +30,10 @@ std::string read_file(const std::string& path) {
   return s.str();
 }
 
+// a file of this process in the temporary directory (ctest runs tests side by side)
 std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("uvms_csv_stream_" + name)).string();
+  const std::string file = "uvms_csv_stream_" + std::to_string(getpid()) + "_" + name;
+  return (std::filesystem::temp_directory_path() / file).string();
 }
 
 // a log of `rows` rows of awkward numbers: wide ranges, negative zero, NaN, infinities
