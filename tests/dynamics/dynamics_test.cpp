@@ -88,17 +88,21 @@ TEST_P(DynamicsOnModel, ArticulatedBodiesAgreeWithTheMassMatrix) {
 }
 
 // an inertia that is not positive definite (a negative added mass larger than the body's own)
-// gives NaN from both, not a number that looks like an answer
+// gives NaN from both, not a number that looks like an answer: on the last link (a joint's
+// pivot D fails) and on the vehicle (the vehicle's 6 × 6 solve fails)
 TEST_P(DynamicsOnModel, ForwardDynamicsOfAnIndefiniteInertiaIsNaN) {
-  Model model = test::load_test_model(GetParam());
-  Body& last = model.bodies.back();
-  last.added_mass = -10.0 * (last.mass + 1.0) * Mat3::Identity();
-  Data data(model);
-  std::mt19937 rng(27);
-  const State s = test::random_state(model, rng);
-  const Eigen::VectorXd u = test::random_input(model, rng);
-  EXPECT_TRUE(forward_dynamics(model, data, s, u).array().isNaN().all());
-  EXPECT_TRUE(forward_dynamics_crba(model, data, s, u).array().isNaN().all());
+  const Model base_model = test::load_test_model(GetParam());
+  for (const int b : {base_model.nbodies() - 1, 0}) {
+    Model model = base_model;
+    Body& body = model.bodies[b];
+    body.added_mass = -10.0 * (body.mass + 1.0) * Mat3::Identity();
+    Data data(model);
+    std::mt19937 rng(27);
+    const State s = test::random_state(model, rng);
+    const Eigen::VectorXd u = test::random_input(model, rng);
+    EXPECT_TRUE(forward_dynamics(model, data, s, u).array().isNaN().all()) << "body " << b;
+    EXPECT_TRUE(forward_dynamics_crba(model, data, s, u).array().isNaN().all()) << "body " << b;
+  }
 }
 
 // the momentum theorem ties eq. 8 to eq. 13: ṡ (a 5-point finite difference of s along the

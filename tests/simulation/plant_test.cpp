@@ -109,9 +109,6 @@ TEST(Plant, OwnsItsModelWithTheGivenCurrent) {
                std::invalid_argument);
 }
 
-// thrust fixed in the turning vehicle, the servos' PI loops on the joint rates and the thrust lag
-// all act at every RK4 stage: halving h divides the error by about 2⁴ (drag off: |w| w is only
-// C¹ where a flow component changes sign, which would blur the order)
 // the state after 0.4 s of steps h with `method`, the actuators in the loop (thrust lag, servos)
 Eigen::VectorXd actuated_run(const Model& model, Integrator method, double h) {
   ActuatorSettings actuators;
@@ -151,6 +148,9 @@ void expect_error_ratios(Integrator method, double h_reference, double lo, doubl
   }
 }
 
+// thrust fixed in the turning vehicle, the servos' PI loops on the joint rates and the thrust lag
+// all act at every stage: halving h divides the error by about 2⁴ with RK4, 2⁶ with RK6 (drag
+// off: |w| w is only C¹ where a flow component changes sign, which would blur the order)
 TEST(Plant, StepIsFourthOrderWithTheActuatorsInTheLoop) {
   expect_error_ratios(Integrator::rk4, 0.4 / 4096, 14.0, 20.0);  // 2⁴
 }
