@@ -17,7 +17,7 @@ option(UVMS_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(UVMS_NATIVE "Compile for this machine's CPU (exported to consumers)" ON)
 # A static uvms tool starts in about a third of the time (no dynamic loading and relocation: on a
 # virtual machine whose page faults cost ~10 µs, 3-4 ms of a 45 ms case 1 run; bench/README.md).
-# It links yaml-cpp's archive (libyaml-cpp-dev ships it) into the library for every program.
+# It links libyaml's archive (libyaml-dev ships it) into the library for every program.
 option(UVMS_STATIC_APP "Link the uvms command-line tool statically" ON)
 # MuJoCo is only for the independent-engine checks (tests/mujoco, bench/mujoco_bench.cpp): the
 # library and the tool never link it.
@@ -25,7 +25,10 @@ option(UVMS_WITH_MUJOCO "Build the MuJoCo cross-check tests and benchmarks (need
 
 include(GNUInstallDirs)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(yaml-cpp REQUIRED)
+find_package(PkgConfig REQUIRED)
+# libyaml parses the model and scenario files: fuzzed for years (OSS-Fuzz), fast, and it refuses
+# malformed tags at once (yaml-cpp 0.7's scanner never returns on some 18-byte inputs)
+pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 if(UVMS_WITH_MUJOCO AND (UVMS_BUILD_TESTS OR UVMS_BUILD_BENCHMARKS))
@@ -73,16 +76,17 @@ target_include_directories(uvms PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-set(UVMS_YAML_CPP yaml-cpp)
+set(UVMS_YAML PkgConfig::YAML)
 if(UVMS_BUILD_APP AND UVMS_STATIC_APP)
-  find_library(UVMS_YAML_CPP_ARCHIVE NAMES libyaml-cpp.a)
-  if(NOT UVMS_YAML_CPP_ARCHIVE)
-    message(FATAL_ERROR "UVMS_STATIC_APP needs yaml-cpp's static archive libyaml-cpp.a "
-      "(libyaml-cpp-dev); configure with -DUVMS_STATIC_APP=OFF to link the tool dynamically")
+  find_library(UVMS_YAML_ARCHIVE NAMES libyaml.a HINTS ${YAML_LIBRARY_DIRS})
+  if(NOT UVMS_YAML_ARCHIVE)
+    message(FATAL_ERROR "UVMS_STATIC_APP needs libyaml's static archive libyaml.a "
+      "(libyaml-dev); configure with -DUVMS_STATIC_APP=OFF to link the tool dynamically")
   endif()
-  set(UVMS_YAML_CPP ${UVMS_YAML_CPP_ARCHIVE})
+  set(UVMS_YAML ${UVMS_YAML_ARCHIVE})
 endif()
-target_link_libraries(uvms PUBLIC Eigen3::Eigen PRIVATE ${UVMS_YAML_CPP} nlohmann_json::nlohmann_json
+target_include_directories(uvms PRIVATE ${YAML_INCLUDE_DIRS})
+target_link_libraries(uvms PUBLIC Eigen3::Eigen PRIVATE ${UVMS_YAML} nlohmann_json::nlohmann_json
   Threads::Threads)
 target_compile_features(uvms PUBLIC cxx_std_20)
 target_compile_options(uvms PRIVATE -Wall -Wextra -Wpedantic)

@@ -2,8 +2,6 @@
 // docs/model_format.md; models/paper_uvms.yaml is the commented example.
 #include "uvms/io/model_io.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <map>
 #include <optional>
 #include <utility>
@@ -247,16 +245,12 @@ std::string builtin_source(const std::string& name) {
 
 Model parse_model(std::string_view yaml_text, const std::string& source) {
   // syntax: one YAML document
-  const YAML::Node root = detail::load_single_document(yaml_text, source, "model");
+  const detail::YamlNode root = detail::load_single_document(yaml_text, source, "model");
 
   // every key, then the consistency check of the assembled model
   Model model;
   const Reader reader(source);
-  try {
-    model = read_model(reader, Field{root, "", line_of(root, 1)});
-  } catch (const YAML::Exception& e) {
-    throw InputError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", e.msg);
-  }
+  model = read_model(reader, Field{&root, "", line_of(root, 1)});
   try {
     validate(model);
   } catch (const InputError& e) {

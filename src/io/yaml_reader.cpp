@@ -29,24 +29,34 @@ std::string join(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
 }
 
-int line_of(const YAML::Node& node, int fallback) {
-  if (!node.IsDefined() || node.IsNull()) return fallback;
-  const int line = node.Mark().line;
-  return line >= 0 ? line + 1 : fallback;
+const YamlNode& null_node() {
+  static const YamlNode node;
+  return node;
 }
 
-bool is_string(const YAML::Node& node) {
-  return node.Tag() == "!" || node.Tag() == "tag:yaml.org,2002:str";
+const YamlNode& empty_map() {
+  static const YamlNode node(YamlNode::Kind::kMap);
+  return node;
 }
 
-std::string describe(const YAML::Node& node) {
-  switch (node.Type()) {
-    case YAML::NodeType::Map:
+int line_of(const YamlNode& node, int fallback) {
+  if (node.is_null() || node.line() <= 0) return fallback;
+  return node.line();
+}
+
+std::string describe_shape(const YamlNode& node) {
+  if (node.is_scalar()) return "a text of " + std::to_string(node.text().size()) + " bytes";
+  return describe(node);
+}
+
+std::string describe(const YamlNode& node) {
+  switch (node.kind()) {
+    case YamlNode::Kind::kMap:
       return "a map";
-    case YAML::NodeType::Sequence:
+    case YamlNode::Kind::kSequence:
       return "a list of " + std::to_string(node.size());
-    case YAML::NodeType::Scalar:
-      return "'" + node.Scalar() + "'";
+    case YamlNode::Kind::kScalar:
+      return "'" + brief(node.text()) + "'";
     default:
       return "nothing (empty value)";
   }
@@ -74,7 +84,7 @@ void Reader::fail(int line, const std::string& key, const std::string& what) con
         longest = path.size();
       }
     }
-    if (from) throw InputError("--set", 0, key, what + " (from --set " + *from + ")");
+    if (from) throw InputError("--set", 0, key, what + " (from --set " + brief(*from) + ")");
   }
   throw InputError(source_, line, key, what);
 }
@@ -90,12 +100,16 @@ void Reader::require_keys(const Field& f, const std::vector<std::string>& allowe
 void Reader::require_keys(const Field& f, const std::vector<std::string_view>& allowed) const {
   std::string list;
   for (std::string_view key : allowed) list += (list.empty() ? "" : ", ") + std::string(key);
-  if (!f.node.IsMap()) fail(f, "expected a map (keys " + list + "), got " + describe(f.node));
+  if (!f.node->is_map()) {
+    // at the top level the file may be anything: say what it is, never quote it
+    const std::string got = f.path.empty() ? describe_shape(*f.node) : describe(*f.node);
+    fail(f, "expected a map (keys " + list + "), got " + got);
+  }
   std::map<std::string, int> seen;
-  for (const auto& kv : f.node) {
+  for (const auto& kv : f.node->entries()) {
     const int line = line_of(kv.first, f.line);
-    if (!kv.first.IsScalar()) fail(line, f.path, "a key must be a plain name");
-    const std::string& key = kv.first.Scalar();
+    if (!kv.first.is_scalar()) fail(line, f.path, "a key must be a plain name");
+    const std::string& key = kv.first.text();
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       fail(line, join(f.path, key), "unknown key (allowed here: " + list + ")");
     }
@@ -107,31 +121,33 @@ void Reader::require_keys(const Field& f, const std::vector<std::string_view>& a
 }
 
 std::optional<Field> Reader::find(const Field& f, const std::string& key) const {
-  for (const auto& kv : f.node) {
-    if (kv.first.IsScalar() && kv.first.Scalar() == key) {
-      return Field{kv.second, join(f.path, key), line_of(kv.first, f.line)};
+  if (!f.node->is_map()) return std::nullopt;
+  for (const auto& kv : f.node->entries()) {
+    if (kv.first.is_scalar() && kv.first.text() == key) {
+      return Field{&kv.second, join(f.path, key), line_of(kv.first, f.line)};
     }
   }
   return std::nullopt;
 }
 
 std::vector<Field> Reader::elements(const Field& f) const {
-  if (!f.node.IsSequence()) fail(f, "expected a list, got " + describe(f.node));
+  if (!f.node->is_sequence()) fail(f, "expected a list, got " + describe(*f.node));
   std::vector<Field> out;
-  for (std::size_t i = 0; i < f.node.size(); ++i) {
-    const YAML::Node element = f.node[i];
-    out.push_back({element, f.path + "[" + std::to_string(i) + "]", line_of(element, f.line)});
+  const std::vector<YamlNode>& items = f.node->items();
+  out.reserve(items.size());
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    out.push_back({&items[i], f.path + "[" + std::to_string(i) + "]", line_of(items[i], f.line)});
   }
   return out;
 }
 
 double Reader::read_number(const Field& f, Sign sign) const {
-  if (!f.node.IsScalar()) fail(f, "expected a number, got " + describe(f.node));
-  const std::string& text = f.node.Scalar();
-  if (is_string(f.node)) fail(f, "expected a number, got the string \"" + text + "\"");
+  if (!f.node->is_scalar()) fail(f, "expected a number, got " + describe(*f.node));
+  const std::string& text = f.node->text();
+  if (f.node->is_text()) fail(f, "expected a number, got the string \"" + brief(text) + "\"");
   const std::string lower = to_lower(text);
   if (lower == ".nan" || lower == ".inf" || lower == "+.inf" || lower == "-.inf") {
-    fail(f, "must be a finite number, got " + text);
+    fail(f, "must be a finite number, got " + brief(text));
   }
   double x = 0.0;
   // from_chars takes no leading '+', which YAML allows
@@ -139,21 +155,21 @@ double Reader::read_number(const Field& f, Sign sign) const {
   const char* begin = text.data() + (plus ? 1 : 0);
   const char* end = text.data() + text.size();
   const auto [ptr, ec] = std::from_chars(begin, end, x);
-  if (ec == std::errc::result_out_of_range) fail(f, "number out of range: " + text);
+  if (ec == std::errc::result_out_of_range) fail(f, "number out of range: " + brief(text));
   if (ec != std::errc() || ptr != end) {
-    fail(f, "expected a number, got '" + text + "'");
+    fail(f, "expected a number, got '" + brief(text) + "'");
   }
-  if (!std::isfinite(x)) fail(f, "must be a finite number, got " + text);
-  if (sign == Sign::kPositive && !(x > 0.0)) fail(f, "must be > 0, got " + text);
-  if (sign == Sign::kNonNegative && x < 0.0) fail(f, "must be >= 0, got " + text);
+  if (!std::isfinite(x)) fail(f, "must be a finite number, got " + brief(text));
+  if (sign == Sign::kPositive && !(x > 0.0)) fail(f, "must be > 0, got " + brief(text));
+  if (sign == Sign::kNonNegative && x < 0.0) fail(f, "must be >= 0, got " + brief(text));
   return x;
 }
 
 std::uint64_t Reader::read_uint64(const Field& f) const {
-  if (!f.node.IsScalar() || is_string(f.node)) {
-    fail(f, "expected a non-negative integer, got " + describe(f.node));
+  if (!f.node->is_scalar() || f.node->is_text()) {
+    fail(f, "expected a non-negative integer, got " + describe(*f.node));
   }
-  const std::string& text = f.node.Scalar();
+  const std::string& text = f.node->text();
   const bool plus = text.starts_with('+');
   const char* begin = text.data() + (plus ? 1 : 0);
   const char* end = text.data() + text.size();
@@ -161,53 +177,54 @@ std::uint64_t Reader::read_uint64(const Field& f) const {
   const bool digits = begin != end && std::all_of(begin, end, [](char c) {
                         return std::isdigit(static_cast<unsigned char>(c));
                       });
-  if (!digits) fail(f, "expected a non-negative integer, got '" + text + "'");
+  if (!digits) fail(f, "expected a non-negative integer, got '" + brief(text) + "'");
   const auto [ptr, ec] = std::from_chars(begin, end, n);
-  if (ec == std::errc::result_out_of_range) fail(f, "integer out of range (64 bits): " + text);
+  if (ec == std::errc::result_out_of_range)
+    fail(f, "integer out of range (64 bits): " + brief(text));
   if (ec != std::errc() || ptr != end) {
-    fail(f, "expected a non-negative integer, got '" + text + "'");
+    fail(f, "expected a non-negative integer, got '" + brief(text) + "'");
   }
   return n;
 }
 
 bool Reader::read_bool(const Field& f) const {
-  if (f.node.IsScalar() && !is_string(f.node)) {
-    const std::string lower = to_lower(f.node.Scalar());
+  if (f.node->is_scalar() && !f.node->is_text()) {
+    const std::string lower = to_lower(f.node->text());
     if (lower == "true") return true;
     if (lower == "false") return false;
   }
-  fail(f, "expected true or false, got " + describe(f.node));
+  fail(f, "expected true or false, got " + describe(*f.node));
 }
 
 std::string Reader::read_name(const Field& f) const {
-  if (!f.node.IsScalar() || f.node.Scalar().empty()) {
-    fail(f, "expected a name, got " + describe(f.node));
+  if (!f.node->is_scalar() || f.node->text().empty()) {
+    fail(f, "expected a name, got " + describe(*f.node));
   }
-  return f.node.Scalar();
+  return f.node->text();
 }
 
 std::string Reader::read_text(const Field& f) const {
-  if (f.node.IsNull()) return "";
-  if (!f.node.IsScalar()) fail(f, "expected text, got " + describe(f.node));
-  return f.node.Scalar();
+  if (f.node->is_null()) return "";
+  if (!f.node->is_scalar()) fail(f, "expected text, got " + describe(*f.node));
+  return f.node->text();
 }
 
 int Reader::read_choice(const Field& f, std::initializer_list<const char*> choices) const {
   std::vector<std::string> names(choices.begin(), choices.end());
-  if (f.node.IsScalar()) {
-    const auto it = std::find(names.begin(), names.end(), f.node.Scalar());
+  if (f.node->is_scalar()) {
+    const auto it = std::find(names.begin(), names.end(), f.node->text());
     if (it != names.end()) return static_cast<int>(it - names.begin());
   }
   std::string list;
   for (std::size_t i = 0; i < names.size(); ++i) {
     list += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
   }
-  fail(f, "expected " + list + ", got " + describe(f.node));
+  fail(f, "expected " + list + ", got " + describe(*f.node));
 }
 
 Eigen::VectorXd Reader::read_vector(const Field& f, int n, Sign sign) const {
-  if (!f.node.IsSequence() || static_cast<int>(f.node.size()) != n) {
-    fail(f, "expected a list of " + std::to_string(n) + " numbers, got " + describe(f.node));
+  if (!f.node->is_sequence() || static_cast<int>(f.node->size()) != n) {
+    fail(f, "expected a list of " + std::to_string(n) + " numbers, got " + describe(*f.node));
   }
   Eigen::VectorXd v(n);
   const std::vector<Field> items = elements(f);
@@ -224,12 +241,12 @@ Vec3 Reader::read_unit(const Field& f) const {
 }
 
 Mat3 Reader::read_inertia(const Field& f, bool definite) const {
-  if (!f.node.IsSequence() || f.node.size() != 3) {
-    fail(f, "expected a diagonal [xx, yy, zz] or a 3x3 matrix, got " + describe(f.node));
+  if (!f.node->is_sequence() || f.node->size() != 3) {
+    fail(f, "expected a diagonal [xx, yy, zz] or a 3x3 matrix, got " + describe(*f.node));
   }
   Mat3 A = Mat3::Zero();
   const std::vector<Field> rows = elements(f);
-  if (rows[0].node.IsSequence()) {
+  if (rows[0].node->is_sequence()) {
     for (int i = 0; i < 3; ++i) A.row(i) = read_vec3(rows[i]).transpose();
   } else {
     A.diagonal() = read_vec3(f);
@@ -257,23 +274,18 @@ std::optional<double> Reader::read_angle(const Field& f, const std::string& key,
   return std::nullopt;
 }
 
-YAML::Node load_single_document(std::string_view text, const std::string& source,
-                                const std::string& what) {
-  std::vector<YAML::Node> docs;
-  try {
-    docs = YAML::LoadAll(std::string(text));
-  } catch (const YAML::Exception& e) {
-    throw InputError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
-                     "YAML syntax error: " + e.msg);
-  }
-  if (docs.empty() || docs[0].IsNull())
+YamlNode load_single_document(std::string_view text, const std::string& source,
+                              const std::string& what) {
+  std::vector<YamlNode> docs = parse_yaml(text, source);
+  if (docs.empty() || docs[0].is_null()) {
     throw InputError(source, 0, "", "the " + what + " is empty");
+  }
   for (std::size_t i = 1; i < docs.size(); ++i) {
-    if (!docs[i].IsNull()) {
+    if (!docs[i].is_null()) {
       throw InputError(source, line_of(docs[i], 0), "", "more than one YAML document");
     }
   }
-  return docs[0];
+  return std::move(docs[0]);
 }
 
 }  // namespace uvms::detail

@@ -4,8 +4,6 @@
 /// checked for its type, size and sign, every map for unknown and duplicate keys, and every error
 /// is one InputError naming the source, the dotted key path and the 1-based line.
 
-#include <yaml-cpp/yaml.h>
-
 #include <Eigen/Core>
 #include <cstdint>
 #include <initializer_list>
@@ -16,15 +14,21 @@
 #include <vector>
 
 #include "uvms/math/types.hpp"
+#include "yaml_document.hpp"
 
 namespace uvms::detail {
 
-/// A node of the file with its dotted key path and 1-based line, for error messages.
+/// A node of the file with its dotted key path and 1-based line, for error messages. The node
+/// belongs to the document (or is one of the static empty nodes below), which outlives the field.
 struct Field {
-  YAML::Node node;
+  const YamlNode* node;
   std::string path;
   int line = 0;
 };
+
+/// A null node and an empty map, for fields of keys that are absent.
+const YamlNode& null_node();
+const YamlNode& empty_map();
 
 /// What a number must satisfy besides being finite.
 enum class Sign { kAny, kPositive, kNonNegative };
@@ -32,20 +36,22 @@ enum class Sign { kAny, kPositive, kNonNegative };
 /// `path.key`, or `key` at the top level.
 std::string join(const std::string& path, const std::string& key);
 
-/// 1-based line of a node, or `fallback` for an empty value (yaml-cpp marks it on the next line)
-/// or a node made in code.
-int line_of(const YAML::Node& node, int fallback);
+/// 1-based line of a node, or `fallback` for an empty value (whose key's line is the one to
+/// name) or a node made in code.
+int line_of(const YamlNode& node, int fallback);
 
-/// A quoted scalar or one tagged !!str: text even if it looks like a number.
-bool is_string(const YAML::Node& node);
+/// What the node is, for "expected X, got Y": a short scalar quoted, a long one by its size
+/// (a message never echoes a file's contents).
+std::string describe(const YamlNode& node);
 
-/// What the node is, for "expected X, got Y".
-std::string describe(const YAML::Node& node);
+/// What the node is without quoting it ("a text of N bytes"), for a value that may be a whole
+/// file of another kind.
+std::string describe_shape(const YamlNode& node);
 
 /// The one YAML document of `text`: throws InputError naming `source` for a syntax error (with
 /// its line), an empty text ("the WHAT is empty") or more than one document.
-YAML::Node load_single_document(std::string_view text, const std::string& source,
-                                const std::string& what);
+YamlNode load_single_document(std::string_view text, const std::string& source,
+                              const std::string& what);
 
 /// ASCII lower case.
 std::string to_lower(std::string s);

@@ -7,16 +7,29 @@ namespace uvms {
 
 namespace {
 
+constexpr std::size_t kMaxShown = 200;  // bytes of a file name or key shown in a message
+
+// at most kMaxShown bytes of `s`, control characters replaced: a key or name from an input
+// never floods a message
+std::string shown(const std::string& s) {
+  std::string out;
+  for (char c : s.substr(0, kMaxShown)) {
+    out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
+  }
+  if (s.size() > kMaxShown) out += "... (" + std::to_string(s.size()) + " bytes)";
+  return out;
+}
+
 // "FILE:LINE: KEY: what", leaving out ":LINE" when the line is unknown and "KEY: " when empty.
 std::string format_message(const std::string& file, int line, const std::string& key,
                            const std::string& what) {
-  std::string message = file;
+  std::string message = shown(file);
   if (line > 0) {
     message += ':';
     message += std::to_string(line);
   }
   message += ": ";
-  if (!key.empty()) message += key + ": ";
+  if (!key.empty()) message += shown(key) + ": ";
   message += what;
   return message;
 }
@@ -27,6 +40,7 @@ InputError::InputError(std::string file, int line, std::string key, const std::s
     : std::runtime_error(format_message(file, line, key, what)),
       file_(std::move(file)),
       line_(line),
-      key_(std::move(key)) {}
+      key_(std::move(key)),
+      reason_(what) {}
 
 }  // namespace uvms

@@ -4,9 +4,8 @@
 // commented example.
 #include "uvms/scenario/scenario.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -15,6 +14,7 @@
 #include <utility>
 
 #include "../io/text_file.hpp"
+#include "../io/yaml_document.hpp"
 #include "../io/yaml_reader.hpp"
 #include "../model/checks.hpp"
 #include "uvms/io/model_io.hpp"
@@ -94,7 +94,7 @@ struct Override {
   std::string key;                 // as given, e.g. controller.rac.gamma[3]
   std::vector<std::string> names;  // controller, rac, gamma
   std::optional<std::size_t> index;
-  YAML::Node value;
+  detail::YamlNode value;
 };
 
 [[noreturn]] void override_fail(const std::string& key, const std::string& what) {
@@ -114,8 +114,8 @@ Override parse_override(const std::string& text) {
   o.text = text;
   const std::size_t eq = text.find('=');
   if (eq == std::string::npos || trim(text.substr(0, eq)).empty()) {
-    override_fail("",
-                  "expected KEY=VALUE (e.g. controller.rac.wdot_term=false), got '" + text + "'");
+    override_fail("", "expected KEY=VALUE (e.g. controller.rac.wdot_term=false), got '" +
+                          detail::brief(text) + "'");
   }
   o.key = trim(text.substr(0, eq));
   const std::string value = trim(text.substr(eq + 1));
@@ -130,7 +130,12 @@ Override parse_override(const std::string& text) {
         !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; })) {
       override_fail(o.key, "a list index must be [N] with N a non-negative integer");
     }
-    o.index = std::stoul(digits);
+    std::size_t index = 0;
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
+    if (ec != std::errc() || end != digits.data() + digits.size()) {
+      override_fail(o.key, "list index " + detail::brief(digits) + " out of range");
+    }
+    o.index = index;
     rest = rest.substr(0, open);
   }
   std::size_t start = 0;
@@ -166,71 +171,69 @@ Override parse_override(const std::string& text) {
     path = here;
   }
 
+  // the value: one YAML document (an empty value is null)
+  std::vector<detail::YamlNode> docs;
   try {
-    o.value = YAML::Load(value);
-  } catch (const YAML::Exception& e) {
-    override_fail(o.key, "cannot read the value '" + value + "' as YAML: " + e.msg);
+    docs = detail::parse_yaml(value, kOverrideSource);
+  } catch (const InputError& e) {
+    override_fail(o.key,
+                  "cannot read the value '" + detail::brief(value) + "' as YAML: " + e.reason());
   }
+  if (docs.size() > 1) override_fail(o.key, "the value holds more than one YAML document");
+  if (!docs.empty()) o.value = std::move(docs[0]);
   return o;
 }
 
-// the value of `key` in map `node`, if it has one
-std::optional<YAML::Node> find_in_map(const YAML::Node& node, const std::string& key) {
-  if (node.IsMap()) {
-    for (const auto& kv : node) {
-      if (kv.first.IsScalar() && kv.first.Scalar() == key) return kv.second;
+// sets o.value at o.names below `root` (the file's top-level map), making maps on the way
+void set_below(detail::YamlNode& root, const Override& o) {
+  detail::YamlNode* node = &root;
+  std::string path;
+  for (std::size_t i = 0; i + 1 < o.names.size(); ++i) {
+    const std::string& name = o.names[i];
+    path = join(path, name);
+    detail::YamlNode* child = node->find(name);
+    if (!child || child->is_null()) {
+      node->set(name, detail::YamlNode(detail::YamlNode::Kind::kMap));
+      child = node->find(name);
+    } else if (!child->is_map()) {
+      override_fail(o.key, "cannot set it: " + path + " in the file is not a map");
     }
+    node = child;
   }
-  return std::nullopt;
-}
-
-// sets o.value at o.names[i...] below `node` (a map of path `path`), making maps on the way
-void set_below(YAML::Node node, const Override& o, std::size_t i, const std::string& path) {
-  const std::string& name = o.names[i];
+  const std::string& name = o.names.back();
   const std::string here = join(path, name);
-  if (i + 1 < o.names.size()) {
-    std::optional<YAML::Node> child = find_in_map(node, name);
-    if (!child || child->IsNull()) {
-      node[name] = YAML::Node(YAML::NodeType::Map);
-      child = find_in_map(node, name);
-    } else if (!child->IsMap()) {
-      override_fail(o.key, "cannot set it: " + here + " in the file is not a map");
-    }
-    set_below(*child, o, i + 1, here);
-    return;
-  }
 
   if (o.index) {
     // one element of a list the file gives
-    std::optional<YAML::Node> list = find_in_map(node, name);
-    if (!list || !list->IsSequence()) {
+    detail::YamlNode* list = node->find(name);
+    if (!list || !list->is_sequence()) {
       override_fail(o.key, "cannot set an element: the file gives no list " + here);
     }
     if (*o.index >= list->size()) {
       override_fail(o.key, "index out of range: " + here + " has " + std::to_string(list->size()) +
                                " entries");
     }
-    (*list)[*o.index] = o.value;
+    list->items()[*o.index] = o.value;
     return;
   }
 
   // the value, replacing the other unit's spelling of the same key (rate vs rate_deg)
-  node[name] = o.value;
+  node->set(name, o.value);
   const std::vector<std::string>& keys = keys_of(path);
   const std::string other =
       name.ends_with("_deg") ? name.substr(0, name.size() - 4) : name + "_deg";
-  if (std::find(keys.begin(), keys.end(), other) != keys.end() && find_in_map(node, other)) {
-    node.remove(other);
+  if (std::find(keys.begin(), keys.end(), other) != keys.end() && node->find(other)) {
+    node->remove(other);
   }
 }
 
 // applies every override to the tree in order; returns dotted path → override text
-std::map<std::string, std::string> apply_overrides(YAML::Node root,
+std::map<std::string, std::string> apply_overrides(detail::YamlNode& root,
                                                    const std::vector<std::string>& overrides) {
   std::map<std::string, std::string> applied;
   for (const std::string& text : overrides) {
     const Override o = parse_override(text);
-    set_below(root, o, 0, "");
+    set_below(root, o);
     applied[o.key] = text;
   }
   return applied;
@@ -241,7 +244,7 @@ std::map<std::string, std::string> apply_overrides(YAML::Node root,
 /// `f`'s child `key`, or, when it is absent, a field for messages at the map's own line.
 Field at(const Reader& r, const Field& f, const std::string& key) {
   if (auto c = r.find(f, key)) return *c;
-  return Field{YAML::Node(), join(f.path, key), f.line};
+  return Field{&detail::null_node(), join(f.path, key), f.line};
 }
 
 // an optional number
@@ -253,11 +256,11 @@ void read_optional(const Reader& r, const Field& f, const std::string& key, doub
 // an optional map: the field, or an empty map (key absent or given with no value)
 Field optional_map(const Reader& r, const Field& f, const std::string& key) {
   const std::optional<Field> c = r.find(f, key);
-  if (c && !c->node.IsNull()) {
+  if (c && !c->node->is_null()) {
     r.require_keys(*c, keys_of(c->path));
     return *c;
   }
-  return Field{YAML::Node(YAML::NodeType::Map), join(f.path, key), c ? c->line : f.line};
+  return Field{&detail::empty_map(), join(f.path, key), c ? c->line : f.line};
 }
 
 // a task-space vector (6 + 6 narms): given, or the vehicle block then the end-tip block per arm
@@ -266,10 +269,10 @@ Eigen::VectorXd read_task_vector(const Reader& r, const Field& f, const std::str
                                  const double (&tip)[6]) {
   const int n = 6 + 6 * model.narms();
   if (auto c = r.find(f, key)) {
-    if (!c->node.IsSequence() || static_cast<int>(c->node.size()) != n) {
+    if (!c->node->is_sequence() || static_cast<int>(c->node->size()) != n) {
       r.fail(*c, "expected a list of " + std::to_string(n) + " numbers (6 for the vehicle + 6 " +
                      "for each of the " + std::to_string(model.narms()) + " arms of model '" +
-                     model.name + "'), got " + detail::describe(c->node));
+                     model.name + "'), got " + detail::describe(*c->node));
     }
     return r.read_vector(*c, n);
   }
@@ -573,21 +576,18 @@ nlohmann::ordered_json to_json_list(const Vec6& v) { return to_json_list(Eigen::
 Scenario parse_scenario(std::string_view yaml_text, const std::string& source,
                         const std::vector<std::string>& overrides) {
   // syntax: one YAML document
-  const YAML::Node root = detail::load_single_document(yaml_text, source, "scenario");
-  if (!root.IsMap()) {
+  detail::YamlNode root = detail::load_single_document(yaml_text, source, "scenario");
+  if (!root.is_map()) {
     throw InputError(source, line_of(root, 1), "",
-                     "expected a map of keys at the top level, got " + detail::describe(root));
+                     "expected a map of keys at the top level, got " +
+                         detail::describe_shape(root) + " (is this a scenario file?)");
   }
 
   // overrides edit the tree; then every key is read and checked
   const std::map<std::string, std::string> overridden = apply_overrides(root, overrides);
   Reader reader(source);
   reader.set_overrides(&overridden);
-  try {
-    return read_scenario(reader, Field{root, "", line_of(root, 1)}, source, overridden);
-  } catch (const YAML::Exception& e) {
-    throw InputError(source, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", e.msg);
-  }
+  return read_scenario(reader, Field{&root, "", line_of(root, 1)}, source, overridden);
 }
 
 Scenario load_scenario(const std::string& path_or_name, const std::vector<std::string>& overrides) {

@@ -336,8 +336,8 @@ TEST(ModelValidate, CatchesInconsistentModelsBuiltInCode) {
 // ---- bad input: one test per kind ------------------------------------------------------------
 
 TEST(ModelIoError, YamlSyntax) {
-  EXPECT_TRUE(
-      fails_with(edit("  volume: 0.113326", "  volume: 0.113326: 2"), "", "YAML syntax error"));
+  EXPECT_TRUE(fails_with(edit("  volume: 0.113326", "  volume: 0.113326: 2"), "vehicle",
+                         "YAML syntax error"));
 }
 
 TEST(ModelIoError, EmptyText) {

@@ -283,11 +283,10 @@ TEST(ScenarioOverride, SetsABoolANumberAndAList) {
 }
 
 TEST(ScenarioOverride, SetsAChoiceAKeyInAFlowMapAndAListElement) {
-  const Scenario s =
-      load_scenario("case2", {"controller.rac.sdot_estimator=momentum_difference",
-                              "controller.rac.base_limits.speed=0.1",
-                              "controller.rac.gamma[6]=0.07", "trajectory.time_law = linear",
-                              "integrator=rk6"});
+  const Scenario s = load_scenario(
+      "case2",
+      {"controller.rac.sdot_estimator=momentum_difference", "controller.rac.base_limits.speed=0.1",
+       "controller.rac.gamma[6]=0.07", "trajectory.time_law = linear", "integrator=rk6"});
   EXPECT_EQ(s.controller.rac.sdot_estimator, RacSettings::SdotEstimator::kMomentumDifference);
   EXPECT_EQ(s.integrator, Integrator::rk6);
   EXPECT_DOUBLE_EQ(s.controller.rac.max_base_speed, 0.1);
@@ -368,7 +367,8 @@ TEST(ScenarioOverride, BadValuesNameTheOverride) {
 // ---- bad input ----------------------------------------------------------------------------
 
 TEST(ScenarioError, YamlSyntax) {
-  EXPECT_TRUE(fails_with("model: [paper_uvms\n", "", 2, "YAML syntax error"));
+  // the key names where the parser stood: the list's next element
+  EXPECT_TRUE(fails_with("model: [paper_uvms\n", "model[1]", 2, "YAML syntax error"));
 }
 
 TEST(ScenarioError, EmptyOrNotAMap) {
