@@ -10,6 +10,17 @@ class App;
 
 namespace uvms::app {
 
+/// Exit codes: 0 success, 1 any other failure, 2 bad input, 3 a run stopped at a non-finite
+/// state; 128 + N for a run stopped by signal N; CLI11's own codes for bad arguments.
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitNonFinite = 3;
+
+/// Thrown by a command that has reported its outcome and must end the tool with `code`.
+struct ExitCode {
+  int code;
+};
+
 /// `uvms model check [MODEL] [--json]` (model_check.cpp): loads and validates a model file or a
 /// built-in model and prints its derived quantities: masses, volumes, buoyancy, thrusters, joint
 /// axes and limits, and the end-tip positions, centres of mass and buoyancy and the trim in the
@@ -24,7 +35,8 @@ void add_dynamics(CLI::App& app);
 
 /// `uvms run [SCENARIO] [--out DIR] [--set KEY=VALUE]... [--quiet]` (run_command.cpp): runs a
 /// scenario (design §6-7), writes DIR/log.csv and DIR/summary.json and prints the metrics beside
-/// the paper's bands; exits non-zero only for an invalid scenario.
+/// the paper's bands; exits non-zero for an invalid scenario, a run stopped at a non-finite state
+/// or by SIGINT or SIGTERM (then writing log.partial.csv and summary.partial.json instead).
 void add_run(CLI::App& app);
 
 /// `uvms plot DIR [DIR2 ...] [--format png|pdf|svg] [--out OUTDIR] [--prefix PREFIX]`

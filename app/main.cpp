@@ -3,18 +3,11 @@
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
+#include <new>
 
 #include "commands.hpp"
 #include "uvms/model/error.hpp"
 #include "uvms/version.hpp"
-
-namespace {
-
-// exit codes: 0 success, 1 any other failure, 2 bad input; CLI11's own codes for bad arguments
-constexpr int kExitFailure = 1;
-constexpr int kExitBadInput = 2;
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -33,12 +26,17 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const uvms::app::ExitCode& e) {
+    return e.code;
   } catch (const uvms::InputError& e) {
     std::cerr << "uvms: error: " << e.what() << '\n';
-    return kExitBadInput;
+    return uvms::app::kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "uvms: error: out of memory\n";
+    return uvms::app::kExitFailure;
   } catch (const std::exception& e) {
     std::cerr << "uvms: error: " << e.what() << '\n';
-    return kExitFailure;
+    return uvms::app::kExitFailure;
   }
   return 0;
 }

@@ -1,10 +1,14 @@
 // `uvms run [SCENARIO] [--out DIR] [--set KEY=VALUE]...` (design §8): runs a scenario, writes
 // DIR/log.csv and DIR/summary.json, and prints the metrics beside the paper's bands. A missed
-// band is a result, not an error: the exit code is 0 unless the scenario is invalid.
+// band is a result, not an error: the exit code is 0 unless the scenario is invalid (2), the run
+// stopped at a non-finite state (3) or it was interrupted (128 + the signal). The files are
+// renamed into place only when the run completed (uvms/scenario/run_files.hpp).
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -15,6 +19,7 @@
 
 #include "commands.hpp"
 #include "uvms/scenario/csv_stream.hpp"
+#include "uvms/scenario/run_files.hpp"
 #include "uvms/scenario/runner.hpp"
 #include "uvms/scenario/scenario.hpp"
 
@@ -91,10 +96,47 @@ nlohmann::json settings_json(const Scenario& sc, const RunOptions& opt) {
   return j;
 }
 
+// SIGINT and SIGTERM ask the run to stop at its next step; the signal is kept for the exit code
+std::atomic<bool> g_stop{false};
+std::atomic<int> g_signal{0};
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
+
+extern "C" void on_stop_signal(int signal) {
+  g_signal.store(signal);
+  g_stop.store(true);
+}
+
+// installs the handlers for the scope of a run, then puts the previous ones back
+class StopSignals {
+ public:
+  StopSignals() {
+    struct sigaction action {};
+    action.sa_handler = on_stop_signal;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+    // past a file-size limit a write fails (and the run with it, leaving the previous files)
+    // instead of the process being killed with its temporary files left behind
+    struct sigaction ignore {};
+    ignore.sa_handler = SIG_IGN;
+    sigaction(SIGXFSZ, &ignore, &old_xfsz_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+    sigaction(SIGXFSZ, &old_xfsz_, nullptr);
+  }
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+  struct sigaction old_xfsz_ {};
+};
+
 void run(const RunOptions& opt) {
   const Scenario sc = load_scenario(opt.scenario, opt.overrides);
-  const std::string out = opt.out.empty() ? "runs/" + sc.name : opt.out;
-  std::filesystem::create_directories(out);
+  RunFiles files(opt.out.empty() ? "runs/" + sc.name : opt.out);
+  const std::string& out = files.dir();
 
   if (!opt.quiet) {
     std::cerr << "uvms run: " << sc.name << " (" << sc.source << "), controller "
@@ -103,28 +145,30 @@ void run(const RunOptions& opt) {
   // progress on a terminal only: a line rewritten in place
   const bool show_progress = !opt.quiet && isatty(fileno(stderr));
   const auto start = std::chrono::steady_clock::now();
-  // log.csv is written while the run goes on, by a thread of its own
+  // log.csv is written while the run goes on, by a thread of its own, under a temporary name;
+  // the log keeps only its last row, so that memory stays flat however long the run
   std::unique_ptr<CsvStream> csv;
+  const StopSignals signals;
   const RunLog log = run_scenario(
       sc,
       [&](double t) {
         if (show_progress) std::fprintf(stderr, "\r  t = %5.1f / %.1f s", t, sc.duration);
       },
       [&](const RunLog& l, int row) {
-        if (!csv) csv = std::make_unique<CsvStream>(out + "/log.csv", l.names());
+        if (!csv) csv = std::make_unique<CsvStream>(files.log_temp(), l.names());
         csv->push(l.row(row));
-      });
+      },
+      RunLog::Rows::kLast, &g_stop);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (show_progress) std::fprintf(stderr, "\r  t = %5.1f / %.1f s\n", sc.duration, sc.duration);
+  const RunStatus& status = log.status();
+  if (show_progress) std::fprintf(stderr, "\r  t = %5.1f / %.1f s\n", status.t_stop, sc.duration);
 
-  if (csv) {
-    csv->finish();
-  } else {
-    log.write_csv(out + "/log.csv");
-  }
+  if (!csv) csv = std::make_unique<CsvStream>(files.log_temp(), log.names());  // no rows
+  csv->finish();
   const RunSummary summary = log.summarize(sc.bands, settings_json(sc, opt).dump());
-  summary.write_json(out + "/summary.json");
+  const bool partial = !status.completed();
+  files.commit(summary.json(), partial);
 
   std::cout << sc.name << ": "
             << (sc.controller.type == ControllerSettings::Type::kRac
@@ -134,9 +178,21 @@ void run(const RunOptions& opt) {
   for (const std::string& o : opt.overrides) std::cout << " " << o;
   std::cout << "\n";
   summary.print_table(std::cout);
-  std::printf(
-      "wrote %s/log.csv (%d rows) and %s/summary.json; %.3f s of computing, %.0fx real time\n",
-      out.c_str(), log.rows(), out.c_str(), wall, sc.duration / wall);
+  std::printf("wrote %s (%d rows) and %s; %.3f s of computing, %.0fx real time\n",
+              files.log_path(partial).c_str(), log.rows(), files.summary_path(partial).c_str(),
+              wall, status.t_stop / wall);
+  std::fflush(stdout);
+  if (status.outcome == RunStatus::Outcome::kInterrupted) {
+    std::cerr << "uvms run: " << status.message << " by signal " << g_signal.load()
+              << "; the partial run is in " << files.log_path(true) << "\n";
+    throw ExitCode{128 + g_signal.load()};
+  }
+  if (status.outcome == RunStatus::Outcome::kNonFinite) {
+    std::cerr << "uvms run: error: the run stopped at t = " << status.t_stop
+              << " s: " << status.message << "; the run up to then is in " << files.log_path(true)
+              << "\n";
+    throw ExitCode{kExitNonFinite};
+  }
 }
 
 }  // namespace

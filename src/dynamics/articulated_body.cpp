@@ -96,6 +96,7 @@ const Eigen::VectorXd& articulated_bodies(const Model& model, Data& data,
   base.A.head<3>() = f0 - base.p_A.head<3>();
   base.A.tail<3>() = u.segment<3>(3) + detail::lazy_cross(base.p, f0) - base.p_A.tail<3>();
   if (!definite || !detail::dense_ldlt_solve(base.I_A, base.A)) {
+    ++data.indefinite_pivots;
     zeta_dot.setConstant(std::numeric_limits<double>::quiet_NaN());
     return zeta_dot;
   }

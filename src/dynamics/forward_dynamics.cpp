@@ -27,6 +27,7 @@ const Eigen::VectorXd& forward_dynamics_crba(const Model& model, Data& data, con
   if (tree_ldlt_factor(data.tree, data.L)) {
     tree_ldlt_solve(data.tree, data.L, data.zeta_dot);
   } else {
+    ++data.indefinite_pivots;
     data.zeta_dot.setConstant(std::numeric_limits<double>::quiet_NaN());
   }
   return data.zeta_dot;

@@ -95,10 +95,15 @@ nlohmann::ordered_json array3(const std::array<double, 3>& v) { return {v[0], v[
 
 // ---- RunLog ---------------------------------------------------------------------------------
 
-RunLog::RunLog(const Model& model, JointCommandUnit unit, double duration, double period)
-    : arm_tags_(arm_tags(model)), period_(period) {
+RunLog::RunLog(const Model& model, JointCommandUnit unit, double duration, double period, Rows rows,
+               double late_after)
+    : arm_tags_(arm_tags(model)), period_(period), kept_(rows), late_after_(late_after) {
   if (!(period > 0.0)) throw std::invalid_argument("RunLog: the period must be > 0");
   if (!(duration >= 0.0)) throw std::invalid_argument("RunLog: the duration must be >= 0");
+  if (!(duration / period <= kMaxTicksPerRun)) {
+    throw std::invalid_argument("RunLog: more than " + std::to_string(kMaxTicksPerRun) +
+                                " ticks (duration / period)");
+  }
   for (const Thruster& t : model.thrusters) thruster_names_.push_back(t.name);
   for (const Joint& j : model.joints) joint_names_.push_back(j.name);
 
@@ -156,17 +161,54 @@ RunLog::RunLog(const Model& model, JointCommandUnit unit, double duration, doubl
     }
   }
 
-  // room for every tick: t = 0, T, 2T, …, duration
-  capacity_ = static_cast<int>(std::floor(duration / period + 1e-9)) + 1;
-  data_.reserve(static_cast<std::size_t>(capacity_) * names_.size());
+  // room for every tick, t = 0, T, 2T, …, duration; or for one
+  if (kept_ == Rows::kAll) {
+    capacity_ = static_cast<int>(std::floor(duration / period + 1e-9)) + 1;
+    data_.reserve(static_cast<std::size_t>(capacity_) * names_.size());
+  } else {
+    capacity_ = std::numeric_limits<int>::max();
+    data_.assign(names_.size(), kNaN);
+    totals_ = empty_totals();
+  }
 }
 
 double* RunLog::append() {
   const std::size_t n = names_.size();
+  ++rows_;
+  if (kept_ == Rows::kLast) {
+    // the previous row is complete: into the totals, and its storage reused
+    if (rows_ > 1) fold(totals_, data_.data(), late_after_);
+    std::fill(data_.begin(), data_.end(), kNaN);
+    return data_.data();
+  }
   data_.resize(data_.size() + n, kNaN);
   capacity_ = std::max(capacity_, static_cast<int>(data_.capacity() / n));
-  ++rows_;
   return data_.data() + data_.size() - n;
+}
+
+RunLog::Totals RunLog::empty_totals() const {
+  const std::size_t n = names_.size();
+  Totals t;
+  t.t_end = kNaN;
+  t.max_all.assign(n, 0.0);
+  t.max_late.assign(n, 0.0);
+  t.sum_sq.assign(n, 0.0);
+  t.sum.assign(n, 0.0);
+  return t;
+}
+
+void RunLog::fold(Totals& totals, const double* row, double late_after) const {
+  const bool late = row[layout_.t] >= late_after;
+  ++totals.rows;
+  totals.late_rows += late;
+  totals.t_end = row[layout_.t];
+  for (std::size_t c = 0; c < names_.size(); ++c) {
+    const double x = row[c];
+    update_max(totals.max_all[c], x);
+    if (late) update_max(totals.max_late[c], x);
+    totals.sum_sq[c] += x * x;
+    totals.sum[c] += x;
+  }
 }
 
 int RunLog::column(std::string_view name) const {
@@ -178,6 +220,7 @@ int RunLog::column(std::string_view name) const {
 }
 
 void RunLog::write_csv(std::ostream& out) const {
+  if (kept_ == Rows::kLast) throw std::logic_error("RunLog::write_csv: the rows were not kept");
   out << detail::csv_header(names_);
   // formatted straight into a reused chunk that goes to the stream when it could not take
   // another row
@@ -196,6 +239,7 @@ void RunLog::write_csv(std::ostream& out) const {
 }
 
 void RunLog::write_csv(const std::string& path) const {
+  if (kept_ == Rows::kLast) throw std::logic_error("RunLog::write_csv: the rows were not kept");
   std::ofstream out(path, std::ios::binary);
   if (!out) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
   write_csv(out);
@@ -204,11 +248,24 @@ void RunLog::write_csv(const std::string& path) const {
 }
 
 RunSummary RunLog::summarize(const Bands& bands, std::string_view settings_json) const {
+  // the totals of every row: folded now, or as they came with only the last row left
+  Totals t = empty_totals();
+  if (kept_ == Rows::kAll) {
+    for (int r = 0; r < rows_; ++r) fold(t, row(r), bands.late_after);
+  } else {
+    if (bands.late_after != late_after_) {
+      throw std::invalid_argument("RunLog::summarize: late_after differs from the log's");
+    }
+    t = totals_;
+    if (rows_ > 0) fold(t, data_.data(), late_after_);
+  }
+
   RunSummary s;
   s.rows = rows_;
-  s.t_end = rows_ > 0 ? (*this)(rows_ - 1, layout_.t) : kNaN;
+  s.t_end = t.t_end;
   s.period = period_;
   s.bands = bands;
+  s.status = status_;
   if (!settings_json.empty()) {
     if (!nlohmann::ordered_json::accept(settings_json)) {
       throw std::invalid_argument("RunLog::summarize: the settings are not valid JSON");
@@ -217,8 +274,6 @@ RunSummary RunLog::summarize(const Bands& bands, std::string_view settings_json)
   }
 
   // max abs (whole run and t ≥ late_after) and RMS of three consecutive columns
-  int late_rows = 0;
-  for (int r = 0; r < rows_; ++r) late_rows += (*this)(r, layout_.t) >= bands.late_after;
   auto reduce = [&](const std::string& key, const std::string& unit, int first) {
     ErrorMetrics m;
     m.key = key;
@@ -226,16 +281,9 @@ RunSummary RunLog::summarize(const Bands& bands, std::string_view settings_json)
     for (int i = 0; i < 3; ++i) {
       const int c = first + i;
       m.columns[i] = names_[c];
-      double max_all = rows_ > 0 ? 0.0 : kNaN, max_late = late_rows > 0 ? 0.0 : kNaN, sq = 0.0;
-      for (int r = 0; r < rows_; ++r) {
-        const double x = (*this)(r, c);
-        update_max(max_all, x);
-        if ((*this)(r, layout_.t) >= bands.late_after) update_max(max_late, x);
-        sq += x * x;
-      }
-      m.max_abs[i] = max_all;
-      m.max_abs_late[i] = max_late;
-      m.rms[i] = rows_ > 0 ? std::sqrt(sq / rows_) : kNaN;
+      m.max_abs[i] = t.rows > 0 ? t.max_all[c] : kNaN;
+      m.max_abs_late[i] = t.late_rows > 0 ? t.max_late[c] : kNaN;
+      m.rms[i] = t.rows > 0 ? std::sqrt(t.sum_sq[c] / t.rows) : kNaN;
     }
     s.errors.push_back(m);
   };
@@ -254,7 +302,7 @@ RunSummary RunLog::summarize(const Bands& bands, std::string_view settings_json)
     c.per_axis = late ? m.max_abs_late : m.max_abs;
     c.value = max_of(c.per_axis);
     c.band = band;
-    const bool data = late ? late_rows > 0 : rows_ > 0;
+    const bool data = late ? t.late_rows > 0 : t.rows > 0;
     if (band < 0.0) {
       c.status = BandCheck::Status::kNotStated;
     } else if (!data) {
@@ -279,9 +327,7 @@ RunSummary RunLog::summarize(const Bands& bands, std::string_view settings_json)
   auto saturation = [&](const std::vector<std::string>& names, int first) {
     std::vector<SaturationTime> out;
     for (std::size_t i = 0; i < names.size(); ++i) {
-      double periods = 0.0;
-      for (int r = 0; r < rows_; ++r) periods += (*this)(r, first + static_cast<int>(i));
-      out.push_back({names[i], periods * period_});
+      out.push_back({names[i], t.sum[first + i] * period_});
     }
     return out;
   };
@@ -292,7 +338,20 @@ RunSummary RunLog::summarize(const Bands& bands, std::string_view settings_json)
 
 // ---- RunSummary -----------------------------------------------------------------------------
 
+const char* outcome_name(RunStatus::Outcome outcome) {
+  switch (outcome) {
+    case RunStatus::Outcome::kCompleted:
+      return "completed";
+    case RunStatus::Outcome::kNonFinite:
+      return "non_finite";
+    case RunStatus::Outcome::kInterrupted:
+      return "interrupted";
+  }
+  return "";
+}
+
 bool RunSummary::passed() const {
+  if (!status.completed()) return false;
   return std::all_of(checks.begin(), checks.end(), [](const BandCheck& c) {
     return c.status == BandCheck::Status::kPass || c.status == BandCheck::Status::kNotStated;
   });
@@ -327,6 +386,17 @@ std::string RunSummary::json() const {
       {"rows", rows},
       {"t_end_s", t_end},
       {"period_s", period},
+      {"status",
+       {{"outcome", outcome_name(status.outcome)},
+        {"t_stop_s", status.t_stop},
+        {"message", status.message},
+        {"steps", status.steps},
+        {"nonfinite_states", status.nonfinite_states},
+        {"nonfinite_commands", status.nonfinite_commands},
+        {"indefinite_pivots", status.indefinite_pivots},
+        {"refined_steps", status.refined_steps},
+        {"servo_clamped_steps", status.servo_clamped_steps},
+        {"thruster_saturated_ticks", status.thruster_saturated_ticks}}},
       {"errors", errors_json},
       {"checks", checks_json},
       {"saturation_s",
@@ -398,6 +468,10 @@ void RunSummary::print_table(std::ostream& out) const {
     }
   }
   if (!any) out << "no actuator saturated\n";
+  if (!status.completed()) {
+    out << "\nthe run stopped early (" << outcome_name(status.outcome) << "): " << status.message
+        << '\n';
+  }
   out << '\n'
       << (passed() ? "all stated bands met" : "not all stated bands met") << " (" << rows
       << " ticks to t = " << cell(t_end) << " s)\n";

@@ -2,7 +2,10 @@
 #include "uvms/scenario/runner.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
+#include <string>
+#include <utility>
 
 #include "uvms/control/kinematic_controller.hpp"
 #include "uvms/control/rac_controller.hpp"
@@ -76,6 +79,30 @@ void record(RunLog& log, double t, const Plant& plant, const Data& truth,
   for (int j = 0; j < sc.model.njoints(); ++j) row[c.sat_joint + j] = joint_clamped[j];
 }
 
+// the first part of the state that is not finite, or nullptr
+const char* nonfinite_part(const State& x) {
+  if (!x.r0.allFinite()) return "base position";
+  if (!x.q0.coeffs().allFinite()) return "base attitude";
+  if (!x.phi.allFinite()) return "joint angles";
+  if (!x.zeta.head<6>().allFinite()) return "base velocity";
+  if (!x.zeta.allFinite()) return "joint rates";
+  return nullptr;
+}
+
+bool finite(const ControlCommand& cmd) { return cmd.voltages.allFinite() && cmd.joint.allFinite(); }
+
+std::string format_time(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", t);
+  return buf;
+}
+
+void stop_run(RunStatus& status, RunStatus::Outcome outcome, double t, std::string message) {
+  status.outcome = outcome;
+  status.t_stop = t;
+  status.message = std::move(message);
+}
+
 void apply(Plant& plant, const ControlCommand& cmd) {
   plant.thrusters().set_voltages(cmd.voltages);
   if (cmd.joint_torque) {
@@ -92,13 +119,14 @@ std::unique_ptr<Controller> make_controller(const Scenario& sc) {
                         TipTrajectory(tip_positions(sc.model, initial_state(sc)), sc.trajectory));
 }
 
-RunLog run_scenario(const Scenario& sc, const ProgressFn& progress, const RowFn& on_row) {
+RunLog run_scenario(const Scenario& sc, const ProgressFn& progress, const RowFn& on_row,
+                    RunLog::Rows rows, const std::atomic<bool>* stop) {
   std::unique_ptr<Controller> controller = make_controller(sc);
-  return run_scenario(sc, *controller, progress, on_row);
+  return run_scenario(sc, *controller, progress, on_row, rows, stop);
 }
 
 RunLog run_scenario(const Scenario& sc, Controller& controller, const ProgressFn& progress,
-                    const RowFn& on_row) {
+                    const RowFn& on_row, RunLog::Rows rows, const std::atomic<bool>* stop) {
   const double h = sc.step, T = sc.controller.period;
   const long steps_per_tick = std::lround(T / h);
   const long delay_steps = std::lround(sc.controller.delay / h);
@@ -110,7 +138,8 @@ RunLog run_scenario(const Scenario& sc, Controller& controller, const ProgressFn
   const bool torque_mode = sc.controller.type == ControllerSettings::Type::kRac &&
                            sc.controller.rac.joint_mode == RacSettings::JointMode::kTorque;
   RunLog log(sc.model, torque_mode ? JointCommandUnit::kTorque : JointCommandUnit::kRate,
-             sc.duration, T);
+             sc.duration, T, rows, sc.bands.late_after);
+  RunStatus status;
   Data truth(plant.model());  // the true tips, for the log
 
   ControlCommand pending;  // computed, waiting for the computation delay to pass
@@ -127,6 +156,14 @@ RunLog run_scenario(const Scenario& sc, Controller& controller, const ProgressFn
     if (n % steps_per_tick == 0) {
       const int k = static_cast<int>(n / steps_per_tick);
       const ControlCommand& cmd = controller.update(plant.sensors().measurement(), k, t);
+      if (!finite(cmd)) {
+        ++status.nonfinite_commands;
+        stop_run(status, RunStatus::Outcome::kNonFinite, t,
+                 "the controller's command at tick " + std::to_string(k) +
+                     " (t = " + format_time(t) + " s) is not finite");
+        break;
+      }
+      for (char f : cmd.thruster_saturated) status.thruster_saturated_ticks += f != 0;
       if (delay_steps == 0) {
         apply(plant, cmd);
       } else {
@@ -141,11 +178,31 @@ RunLog run_scenario(const Scenario& sc, Controller& controller, const ProgressFn
     }
     // physics up to the next step (the plant samples its sensors at the end of each step)
     if (n < nsteps) {
+      if (stop && stop->load(std::memory_order_relaxed)) {
+        stop_run(status, RunStatus::Outcome::kInterrupted, t,
+                 "interrupted at t = " + format_time(t) + " s");
+        break;
+      }
       plant.step(h, sc.integrator);
+      ++status.steps;
       const std::vector<bool>& clamped = plant.servos().saturated();
-      for (int j = 0; j < sc.model.njoints(); ++j) joint_clamped[j] += clamped[j] ? per_step : 0.0;
+      for (int j = 0; j < sc.model.njoints(); ++j) {
+        joint_clamped[j] += clamped[j] ? per_step : 0.0;
+        status.servo_clamped_steps += clamped[j];
+      }
+      if (const char* part = nonfinite_part(plant.state())) {
+        ++status.nonfinite_states;
+        stop_run(status, RunStatus::Outcome::kNonFinite, plant.time(),
+                 std::string("the plant state became non-finite (") + part +
+                     ") in the step to t = " + format_time(plant.time()) + " s");
+        break;
+      }
     }
   }
+  status.indefinite_pivots = plant.data().indefinite_pivots;
+  status.refined_steps = plant.refined_steps();
+  if (status.completed()) status.t_stop = static_cast<double>(nsteps) * h;
+  log.set_status(status);
   return log;
 }
 

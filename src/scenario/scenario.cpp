@@ -5,6 +5,7 @@
 #include "uvms/scenario/scenario.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -473,6 +474,20 @@ void check_timing(const Reader& r, const Field& root, const Scenario& s,
                       " s) must be a whole number of integration steps (" + format_number(h) +
                       " s); T/h = " + format_number(T / h));
   }
+  // bounded work: refused now, not after hours (or an allocation that cannot be met)
+  const Field duration = at(r, root, "duration");
+  if (s.duration / h > kMaxStepsPerRun) {
+    r.fail(blame_step ? step : duration,
+           "the run would take " + format_number(s.duration / h) + " integration steps (duration " +
+               format_number(s.duration) + " s / step " + format_number(h) + " s); at most " +
+               format_number(kMaxStepsPerRun) + " are allowed");
+  }
+  if (s.duration / T > kMaxTicksPerRun) {
+    r.fail(duration, "the run would log " + format_number(s.duration / T) +
+                         " controller ticks (duration " + format_number(s.duration) +
+                         " s / period " + format_number(T) + " s); at most " +
+                         format_number(kMaxTicksPerRun) + " are allowed");
+  }
   if (s.controller.delay > T) {
     r.fail(at(r, controller, "delay"), "must be within [0, period] = [0, " + format_number(T) +
                                            "] s, got " + format_number(s.controller.delay));
@@ -523,6 +538,16 @@ Scenario read_scenario(const Reader& r, const Field& root, const std::string& so
   // name (default: the file name without extension), description
   if (auto c = r.find(root, "name")) {
     s.name = r.read_name(*c);
+    // the name is the default output folder, runs/<name>: a plain file name
+    const bool plain = std::all_of(s.name.begin(), s.name.end(), [](char ch) {
+      return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.';
+    });
+    if (!plain || s.name.starts_with('.') || s.name.size() > 128) {
+      r.fail(*c,
+             "must be a plain name of at most 128 letters, digits, '_', '-' and '.', not "
+             "starting with '.' (it names the run's folder), got '" +
+                 detail::brief(s.name) + "'");
+    }
   } else if (source.starts_with("<builtin:") && source.ends_with(">")) {
     s.name = source.substr(9, source.size() - 10);
   } else {

@@ -100,8 +100,11 @@ TEST_P(DynamicsOnModel, ForwardDynamicsOfAnIndefiniteInertiaIsNaN) {
     std::mt19937 rng(27);
     const State s = test::random_state(model, rng);
     const Eigen::VectorXd u = test::random_input(model, rng);
+    EXPECT_EQ(data.indefinite_pivots, 0);
     EXPECT_TRUE(forward_dynamics(model, data, s, u).array().isNaN().all()) << "body " << b;
+    EXPECT_EQ(data.indefinite_pivots, 1) << "body " << b;  // counted, for the run's status
     EXPECT_TRUE(forward_dynamics_crba(model, data, s, u).array().isNaN().all()) << "body " << b;
+    EXPECT_EQ(data.indefinite_pivots, 2) << "body " << b;
   }
 }
 

@@ -502,6 +502,26 @@ TEST(ScenarioError, PeriodNotAWholeNumberOfSteps) {
                          "whole number of integration steps"));
 }
 
+TEST(ScenarioError, RunsBeyondTheStepOrTickLimitAreRefusedBeforeTheyStart) {
+  // steps that would run for ever, or make no rows: refused with the count
+  EXPECT_TRUE(override_fails("step=1e-12", "step", "the run would take 4e+13 integration steps"));
+  EXPECT_TRUE(override_fails("step=1e-300", "step", "at most 100000000 are allowed"));
+  EXPECT_TRUE(override_fails("duration=1e7", "duration", "1600000000 integration steps"));
+  // ticks: a step at the period
+  EXPECT_TRUE(fails_with(case1_text(), "duration", 0, "controller ticks",
+                         {"step=0.05", "duration=1e6"}, "--set"));
+  // the limits themselves are allowed
+  EXPECT_NO_THROW(load_scenario("case1", {"duration=500000"}));  // 8e7 steps, 1e7 ticks
+}
+
+TEST(ScenarioError, NameMustBeAPlainFileName) {
+  // the name is the default output folder runs/<name>
+  for (const char* bad : {"../../x", "a/b", ".hidden", "a b"}) {
+    EXPECT_TRUE(override_fails(std::string("name=") + bad, "name", "must be a plain name")) << bad;
+  }
+  EXPECT_NO_THROW(load_scenario("case1", {"name=case1-v2.3_b"}));
+}
+
 TEST(ScenarioError, StepLongerThanThePeriod) {
   EXPECT_TRUE(fails_with(edit("period: 0.05", "period: 0.0005"), "controller.period",
                          "must not be shorter than the integration step"));

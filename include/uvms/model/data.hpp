@@ -95,6 +95,10 @@ struct Data {
 
   std::vector<BodyData> bodies;
 
+  /// Forward-dynamics solves (either route) that met a non-positive pivot: the inertia was not
+  /// positive definite and ζ̇ was set to NaN. Counted, never thrown (house style, "Status").
+  long indefinite_pivots = 0;
+
   // end-tips (forward_kinematics), one per arm
   std::vector<Vec3> tip_position;  ///< p_e in Σ_I, m
   std::vector<Mat3> tip_R;         ///< end-tip attitude ^I R_e (the last link's frame)

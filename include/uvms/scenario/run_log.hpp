@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "uvms/model/model.hpp"
+#include "uvms/scenario/run_status.hpp"
 #include "uvms/scenario/scenario.hpp"
 
 namespace uvms {
@@ -76,12 +77,13 @@ struct RunSummary {
   std::vector<SaturationTime> thruster_saturation;
   std::vector<SaturationTime> joint_saturation;
   Bands bands;
+  RunStatus status;           ///< how the run ended, and its numerical counts
   std::string settings_json;  ///< the settings used (JSON text, may be empty)
 
   /// Every check with a stated band passed (kNoData counts as not passed).
   bool passed() const;
-  /// summary.json: rows, t_end_s, period_s, errors, checks, saturation_s, bands, passed,
-  /// settings (docs/scenario_format.md).
+  /// summary.json: rows, t_end_s, period_s, status, errors, checks, saturation_s, bands, passed,
+  /// settings (docs/scenario_format.md). Non-finite numbers are written as null.
   std::string json() const;
   /// Writes json() to `path`; throws std::runtime_error if it cannot.
   void write_json(const std::string& path) const;
@@ -90,9 +92,13 @@ struct RunSummary {
   void print_table(std::ostream& out) const;
 };
 
-/// One row per controller tick, in preallocated storage.
+/// One row per controller tick, in preallocated storage: every row (Rows::kAll), or only the
+/// last one (Rows::kLast: memory independent of the run's length; the summary is reduced as the
+/// rows arrive, and log.csv is written by a CsvStream fed from the row callback).
 class RunLog {
  public:
+  enum class Rows { kAll, kLast };
+
   /// First column index of each block of consecutive columns, for filling rows without strings.
   struct Layout {
     int t = 0;                 ///< t_s
@@ -109,13 +115,17 @@ class RunLog {
     int sat_joint = 0;         ///< njoints: sat_<joint>
   };
 
-  /// Columns for `model`; reserves room for floor(duration / period) + 1 rows so that append()
-  /// allocates nothing during the run. Throws std::invalid_argument for a non-positive period or
-  /// a negative duration.
-  RunLog(const Model& model, JointCommandUnit unit, double duration, double period);
+  /// Columns for `model`; with Rows::kAll, reserves room for floor(duration / period) + 1 rows so
+  /// that append() allocates nothing during the run (at most kMaxTicksPerRun + 1). With
+  /// Rows::kLast, summarize() must be given bands with this `late_after`. Throws
+  /// std::invalid_argument for a non-positive period, a negative duration or one of more than
+  /// kMaxTicksPerRun ticks.
+  RunLog(const Model& model, JointCommandUnit unit, double duration, double period,
+         Rows rows = Rows::kAll, double late_after = Bands{}.late_after);
 
   /// Starts a new row with every entry NaN and returns it (columns() entries); the pointer is
-  /// valid until the next append. Allocates nothing while rows() < capacity().
+  /// valid until the next append. Allocates nothing while rows() < capacity() (always with
+  /// Rows::kLast).
   double* append();
 
   int rows() const { return rows_; }
@@ -126,8 +136,12 @@ class RunLog {
   const std::vector<std::string>& names() const { return names_; }
   /// The index of the column `name`; throws std::out_of_range if there is none.
   int column(std::string_view name) const;
-  /// Row r (columns() entries).
-  const double* row(int r) const { return data_.data() + static_cast<std::size_t>(r) * columns(); }
+  /// Which rows are kept.
+  Rows kept() const { return kept_; }
+  /// Row r (columns() entries); with Rows::kLast only the last row, r = rows() − 1.
+  const double* row(int r) const {
+    return data_.data() + (kept_ == Rows::kAll ? static_cast<std::size_t>(r) * columns() : 0);
+  }
   double operator()(int r, int c) const { return row(r)[c]; }
 
   /// The tag of arm `arm` in column names: the arm names' initials upper-cased (tipR, tipL) when
@@ -138,15 +152,30 @@ class RunLog {
   /// shortest form that reads back to the same double. (CsvStream writes the same bytes while
   /// the log is being filled.)
   void write_csv(std::ostream& out) const;
-  /// Throws std::runtime_error if `path` cannot be written.
+  /// Throws std::runtime_error if `path` cannot be written. Both throw std::logic_error with
+  /// Rows::kLast (the rows are gone).
   void write_csv(const std::string& path) const;
 
-  /// Max abs and RMS errors, the checks against `bands`, saturation times; `settings_json` is
-  /// stored as the summary's `settings` (empty: null). Throws std::invalid_argument if
-  /// settings_json is not valid JSON.
+  /// How the run ended (the runner sets it; completed by default).
+  const RunStatus& status() const { return status_; }
+  void set_status(const RunStatus& status) { status_ = status; }
+
+  /// Max abs and RMS errors, the checks against `bands`, saturation times, the run's status;
+  /// `settings_json` is stored as the summary's `settings` (empty: null). Throws
+  /// std::invalid_argument if settings_json is not valid JSON, or with Rows::kLast if
+  /// bands.late_after differs from the log's.
   RunSummary summarize(const Bands& bands, std::string_view settings_json = {}) const;
 
  private:
+  // the running reduction of the rows folded so far, per column
+  struct Totals {
+    int rows = 0, late_rows = 0;
+    double t_end;
+    std::vector<double> max_all, max_late, sum_sq, sum;
+  };
+  Totals empty_totals() const;
+  void fold(Totals& totals, const double* row, double late_after) const;
+
   std::vector<std::string> names_;
   std::vector<std::string> arm_tags_;
   std::vector<std::string> thruster_names_, joint_names_;
@@ -155,6 +184,10 @@ class RunLog {
   int rows_ = 0;
   int capacity_ = 0;
   double period_ = 0.0;
+  Rows kept_ = Rows::kAll;
+  double late_after_ = 0.0;
+  Totals totals_;  ///< Rows::kLast: every row but the last
+  RunStatus status_;
 };
 
 }  // namespace uvms

@@ -4,6 +4,7 @@
 /// between controller ticks at the period T; commands held between ticks (zero-order hold) and
 /// applied a computation delay d after their sample; sensors sample at their own rates.
 
+#include <atomic>
 #include <functional>
 #include <memory>
 
@@ -25,14 +26,20 @@ using RowFn = std::function<void(const RunLog& log, int row)>;
 std::unique_ptr<Controller> make_controller(const Scenario& scenario);
 
 /// Runs the scenario and returns its log: one row per controller tick, with the plant's true
-/// state (errors are desired minus true).
+/// state (errors are desired minus true), keeping every row or only the last (`rows`; the
+/// summary is the same). The log's status() says how the run ended: it stops at the first step
+/// that ends in a non-finite plant state, or the first tick whose command is not finite, with
+/// the log kept up to the last complete tick; and, at the next step, once `*stop` is true.
 RunLog run_scenario(const Scenario& scenario, const ProgressFn& progress = {},
-                    const RowFn& on_row = {});
+                    const RowFn& on_row = {}, RunLog::Rows rows = RunLog::Rows::kAll,
+                    const std::atomic<bool>* stop = nullptr);
 
 /// The same loop with `controller` in place of the scenario's (e.g. a CommandRecorder around
 /// one, or a CommandReplay); the scenario's controller settings still give the period, the
 /// delay and the log's joint-command unit.
 RunLog run_scenario(const Scenario& scenario, Controller& controller,
-                    const ProgressFn& progress = {}, const RowFn& on_row = {});
+                    const ProgressFn& progress = {}, const RowFn& on_row = {},
+                    RunLog::Rows rows = RunLog::Rows::kAll,
+                    const std::atomic<bool>* stop = nullptr);
 
 }  // namespace uvms

@@ -30,6 +30,12 @@ struct Bands {
 };
 
 /// A whole experiment (docs/scenario_format.md lists every key, its default and its checks).
+/// The most integration steps one run may take (duration / step): about five minutes of computing
+/// for the paper's robot on one core. A scenario beyond it is refused before the run starts.
+inline constexpr double kMaxStepsPerRun = 1e8;
+/// The most controller ticks one run may log (duration / period).
+inline constexpr double kMaxTicksPerRun = 1e7;
+
 struct Scenario {
   std::string name;         ///< the file's `name`, or the file name without extension
   std::string description;  ///< free text, may be empty
