@@ -3,6 +3,8 @@
 
 #include <Eigen/QR>
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 #include "uvms/simulation/thrusters.hpp"
 
@@ -10,6 +12,13 @@ namespace uvms {
 
 ThrusterAllocation::ThrusterAllocation(const Model& model, ActuatorSettings::DeadBand dead_band)
     : thrusters_(model.thrusters), B_(thruster_matrix(model)), dead_band_(dead_band) {
+  // no thrusters, no wrench on the vehicle: a controller cannot keep its station (and the
+  // decomposition of a 6 × 0 matrix is not defined)
+  if (thrusters_.empty()) {
+    throw std::invalid_argument("ThrusterAllocation: model '" + model.name +
+                                "' has no thrusters; the controllers command the vehicle "
+                                "through at least one");
+  }
   B_pinv_ = B_.completeOrthogonalDecomposition().pseudoInverse();
 }
 

@@ -494,6 +494,18 @@ void check_timing(const Reader& r, const Field& root, const Scenario& s,
   }
 }
 
+// both controllers command the vehicle through its thrusters (RAC allocates its base wrench u_0,
+// the kinematic baseline its station-keeping PD wrench): a model without thrusters cannot run
+void check_thrusters(const Reader& r, const Field& root, const Scenario& s) {
+  if (!s.model.thrusters.empty()) return;
+  const bool rac = s.controller.type == ControllerSettings::Type::kRac;
+  r.fail(at(r, root, "model"),
+         "model '" + s.model.name + "' (" + s.model_ref + ") has no thrusters, but the " +
+             (rac ? "rac" : "kinematic") +
+             " controller commands the vehicle through them (both controllers do): a scenario's "
+             "model needs at least one thruster");
+}
+
 // every end-tip target within its arm's reach from the arm's first joint
 void check_reach(const Reader& r, const Field& root, const Scenario& s) {
   const Model& model = s.model;
@@ -576,6 +588,7 @@ Scenario read_scenario(const Reader& r, const Field& root, const std::string& so
   read_bands(r, root, s.bands);
 
   check_timing(r, root, s, overridden);
+  check_thrusters(r, root, s);
   check_reach(r, root, s);
   return s;
 }

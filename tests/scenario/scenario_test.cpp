@@ -458,6 +458,41 @@ TEST(ScenarioError, NanOrInf) {
   EXPECT_TRUE(fails_with(e, "current[1]", "must be a finite number"));
 }
 
+// both controllers act on the vehicle through its thrusters: a model without any is refused at
+// the scenario's `model` key, for either controller, naming the model
+TEST(ScenarioError, AModelWithoutThrusters) {
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / "uvms_scenario_no_thrusters";
+  std::filesystem::create_directories(dir);
+  // paper_uvms with its list of thrusters emptied
+  std::string model(builtin_model_text("paper_uvms"));
+  std::istringstream in(model);
+  std::string robot, line;
+  bool in_list = false;
+  while (std::getline(in, line)) {
+    if (line.starts_with("thrusters:")) {
+      robot += "thrusters: []\n";
+      in_list = true;
+      continue;
+    }
+    if (in_list && line.starts_with("  - ")) continue;
+    in_list = false;
+    robot += line + "\n";
+  }
+  ASSERT_EQ(parse_model(robot, "robot.yaml").thrusters.size(), 0u);
+  std::ofstream(dir / "robot.yaml") << robot;
+  const Edited e = edit("model: paper_uvms", "model: robot.yaml");
+  const std::string path = (dir / "run.yaml").string();
+  std::ofstream(path) << e.text;
+  for (const char* type : {"rac", "kinematic"}) {
+    EXPECT_TRUE(test::throws_input_error(
+        [&] { load_scenario(path, {std::string("controller.type=") + type}); }, path, "model",
+        e.line,
+        "model 'paper_uvms' (robot.yaml) has no thrusters, but the " + std::string(type) +
+            " controller commands the vehicle through them"));
+  }
+}
+
 TEST(ScenarioError, GainsOutsideTheConvergenceCondition) {
   EXPECT_TRUE(fails_with(edit("gamma:  [0.025,", "gamma:  [-0.025,"), "controller.rac.gamma[0]",
                          "must be in [0, 1)"));

@@ -23,6 +23,8 @@ namespace uvms {
 
 class KinematicController : public Controller {
  public:
+  /// The vehicle keeps station at (base_position, base_rpy) through its thrusters; throws
+  /// std::invalid_argument for a model without thrusters.
   KinematicController(const Model& plant_model, const ControllerSettings& settings,
                       const TipTrajectory& trajectory, const Vec3& base_position,
                       const Vec3& base_rpy, ActuatorSettings::DeadBand dead_band);

@@ -40,7 +40,8 @@ Model controller_model(const Model& plant_model, const ControllerSettings& setti
 class RacController : public Controller {
  public:
   /// `trajectory` gives the end-tips' desired paths; the vehicle keeps station at
-  /// (base_position, base_rpy). The controller keeps its own model (controller_model()).
+  /// (base_position, base_rpy). The controller keeps its own model (controller_model()). Throws
+  /// std::invalid_argument for a model without thrusters: u_0 has nothing to act through.
   RacController(const Model& plant_model, const ControllerSettings& settings,
                 const TipTrajectory& trajectory, const Vec3& base_position, const Vec3& base_rpy,
                 ActuatorSettings::DeadBand dead_band);

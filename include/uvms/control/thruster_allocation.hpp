@@ -16,7 +16,8 @@ namespace uvms {
 class ThrusterAllocation {
  public:
   /// Precomputes the pseudo-inverse of the thruster matrix (minimum-norm thrusts; exact inverse
-  /// for six independent thrusters as on the paper's robot).
+  /// for six independent thrusters as on the paper's robot). Throws std::invalid_argument if the
+  /// model has no thrusters (scenarios refuse such a model with an InputError first).
   ThrusterAllocation(const Model& model, ActuatorSettings::DeadBand dead_band);
 
   /// Writes cmd.thrusts, cmd.voltages and cmd.thruster_saturated for the wrench u_0 = [f_0; τ_0]
