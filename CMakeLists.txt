@@ -103,6 +103,10 @@ if(UVMS_BUILD_APP)
   set_target_properties(uvms_app PROPERTIES OUTPUT_NAME uvms)
   target_link_libraries(uvms_app PRIVATE uvms::uvms CLI11::CLI11 nlohmann_json::nlohmann_json)
   target_compile_options(uvms_app PRIVATE -Wall -Wextra -Wpedantic)
+  # `uvms plot` finds the script in this source tree when it is not installed, wherever the build
+  # directory is (after $UVMS_PLOT_SCRIPT and <bin>/../share/uvms/uvms_plot.py)
+  set_property(SOURCE ${PROJECT_SOURCE_DIR}/app/plot_command.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+    UVMS_SOURCE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/uvms_plot.py")
   if(UVMS_STATIC_APP)
     target_link_options(uvms_app PRIVATE -static)
   endif()

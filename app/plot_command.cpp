@@ -398,17 +398,24 @@ std::string find_python() {
   throw std::runtime_error(std::string(kNoMatplotlib) + "; tried " + tried);
 }
 
-// the plot script: $UVMS_PLOT_SCRIPT, then next to the installed tool, then in the source tree
-// that holds the build directory
+// the plot script: $UVMS_PLOT_SCRIPT if set (it must exist: no other script is taken in its
+// place), else the first that exists of the installed one beside the tool (<bin>/../share/uvms)
+// and the one in the source tree this tool was configured from (UVMS_SOURCE_PLOT_SCRIPT, fixed
+// by CMake, so that a build directory anywhere finds it)
 std::string find_script() {
-  std::vector<fs::path> candidates;
-  if (const char* env = std::getenv("UVMS_PLOT_SCRIPT"); env && *env) candidates.emplace_back(env);
   std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    candidates.push_back(exe.parent_path() / ".." / "share" / "uvms" / "uvms_plot.py");
-    candidates.push_back(exe.parent_path() / ".." / "scripts" / "uvms_plot.py");
+  if (const char* env = std::getenv("UVMS_PLOT_SCRIPT"); env && *env) {
+    if (fs::is_regular_file(env, ec)) return fs::weakly_canonical(env, ec).string();
+    throw std::runtime_error(std::string("UVMS_PLOT_SCRIPT=") + env +
+                             ": no such file (it must name the plot script uvms_plot.py; unset "
+                             "it to use the installed one)");
   }
+  std::vector<fs::path> candidates;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) candidates.push_back(exe.parent_path() / ".." / "share" / "uvms" / "uvms_plot.py");
+#ifdef UVMS_SOURCE_PLOT_SCRIPT
+  candidates.emplace_back(UVMS_SOURCE_PLOT_SCRIPT);
+#endif
   std::string tried;
   for (const fs::path& p : candidates) {
     if (fs::is_regular_file(p, ec)) return fs::weakly_canonical(p, ec).string();

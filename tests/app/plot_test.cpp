@@ -408,23 +408,52 @@ TEST_F(Plot, WithoutMatplotlibTheMessageSaysWhatToInstall) {
   EXPECT_NE(r.err.find("/usr/bin/python3"), std::string::npos) << r.err;
 }
 
-// a tool far from any source tree or installation says where it looked for the script
-TEST_F(Plot, AMissingScriptNamesThePathsTried) {
-#ifdef UVMS_APP_PATH
-  const fs::path bin = dir_ / "lonely" / "bin";
-  fs::create_directories(bin);
-  fs::copy_file(UVMS_APP_PATH, bin / "uvms");
-  fs::permissions(bin / "uvms", fs::perms::owner_all, fs::perm_options::add);
-  const RunResult r =
-      run_uvms(dir_, "plot " + run_dir("rac") + " --out " + shell_quote(path_of("o")),
-               "env -u UVMS_PLOT_SCRIPT", (bin / "uvms").string());
-  EXPECT_EQ(r.exit_code, kExitFailure) << r.err;
-  EXPECT_NE(r.err.find("cannot find the plot script"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find((dir_ / "lonely" / "share" / "uvms" / "uvms_plot.py").string()),
-            std::string::npos)
-      << r.err;
-  EXPECT_NE(r.err.find("UVMS_PLOT_SCRIPT"), std::string::npos) << r.err;
+// the script comes from $UVMS_PLOT_SCRIPT, else from beside the installed tool, else from the
+// source tree the tool was configured from, wherever the tool is: a copy of it in a directory of
+// its own still finds it. A stand-in "python" records which script it is asked to run.
+TEST_F(Plot, TheScriptIsTheInstalledOneOrTheSourceTreesWhereverTheToolIs) {
+#if defined(UVMS_APP_PATH) && defined(UVMS_SOURCE_DIR)
+  const fs::path root = dir_ / "lonely";
+  fs::create_directories(root / "bin");
+  fs::copy_file(UVMS_APP_PATH, root / "bin" / "uvms");
+  fs::permissions(root / "bin" / "uvms", fs::perms::owner_all, fs::perm_options::add);
+  const fs::path python = dir_ / "python";
+  write_file(python, "#!/bin/sh\n[ \"$1\" = -c ] || echo \"$1\" > " +
+                         shell_quote((dir_ / "script.txt").string()) + "\n");
+  fs::permissions(python, fs::perms::owner_all, fs::perm_options::add);
+  const std::string env = "env -u UVMS_PLOT_SCRIPT UVMS_PYTHON=" + shell_quote(python.string());
+  auto script_run = [&] {
+    fs::remove(dir_ / "script.txt");
+    const RunResult r =
+        run_uvms(dir_, "plot " + run_dir("rac") + " --out " + shell_quote(path_of("o")), env,
+                 (root / "bin" / "uvms").string());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    std::string script = read_file(dir_ / "script.txt");
+    if (!script.empty() && script.back() == '\n') script.pop_back();
+    return script;
+  };
+
+  // no installation beside it: the source tree's script
+  EXPECT_EQ(script_run(),
+            fs::weakly_canonical(fs::path(UVMS_SOURCE_DIR) / "scripts" / "uvms_plot.py").string());
+
+  // installed (cmake --install's layout): that one first
+  fs::create_directories(root / "share" / "uvms");
+  fs::copy_file(fs::path(UVMS_SOURCE_DIR) / "scripts" / "uvms_plot.py",
+                root / "share" / "uvms" / "uvms_plot.py");
+  EXPECT_EQ(script_run(), fs::weakly_canonical(root / "share" / "uvms" / "uvms_plot.py").string());
 #endif
+}
+
+// $UVMS_PLOT_SCRIPT naming no file is an error, not a silent switch to another script
+TEST_F(Plot, AMissingUvmsPlotScriptIsAnErrorNamingIt) {
+  const std::string missing = (dir_ / "no_such_script.py").string();
+  const RunResult r = run("plot " + run_dir("rac") + " --out " + shell_quote(path_of("o")),
+                          "UVMS_PLOT_SCRIPT=" + shell_quote(missing));
+  EXPECT_EQ(r.exit_code, kExitFailure) << r.err;
+  EXPECT_NE(r.err.find("UVMS_PLOT_SCRIPT=" + missing), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no such file"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "o" / "vehicle.png"));
 }
 
 }  // namespace
