@@ -43,6 +43,10 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 
+// the longest prefix: a file name has at most 255 bytes (NAME_MAX), the longest figure name
+// (comparison_tips.png) and its temporary name's additions take fewer than 55
+constexpr std::size_t kMaxPrefixBytes = 200;
+
 constexpr const char* kNoMatplotlib =
     "uvms plot needs matplotlib: apt-get install python3-matplotlib (Debian's /usr/bin/python3 "
     "has Debian's packages)";
@@ -425,6 +429,40 @@ std::string find_script() {
                            " (set UVMS_PLOT_SCRIPT to its path)");
 }
 
+// --prefix is a plain file-name prefix: the figures go into the output directory and nowhere
+// else, so no directory separator, no NUL byte, not "." or ".." (nor only dots), and short
+// enough that the longest figure name (and its temporary name) stays a valid file name
+void check_prefix(const std::string& prefix) {
+  const std::string shown = prefix.size() > 40 ? prefix.substr(0, 40) + "... (" +
+                                                     std::to_string(prefix.size()) + " bytes)"
+                                               : prefix;
+  std::string what;
+  if (prefix.find('/') != std::string::npos || prefix.find('\\') != std::string::npos) {
+    what = "contains a directory separator";
+  } else if (prefix.find('\0') != std::string::npos) {
+    what = "contains a NUL byte";
+  } else if (!prefix.empty() && prefix.find_first_not_of('.') == std::string::npos) {
+    what = "is only dots";
+  } else if (prefix.size() > kMaxPrefixBytes) {
+    what = "is longer than " + std::to_string(kMaxPrefixBytes) + " bytes";
+  }
+  if (what.empty()) return;
+  std::string printable;
+  for (char c : shown) {
+    if (c == '\0') {
+      printable += "\\0";
+    } else {
+      printable += static_cast<unsigned char>(c) < 0x20 ? '?' : c;
+    }
+  }
+  throw InputError("--prefix", 0, "",
+                   "'" + printable + "' " + what +
+                       ": it must be a plain file-name prefix (no '/', '\\' or NUL byte, not "
+                       "only dots, at most " +
+                       std::to_string(kMaxPrefixBytes) +
+                       " bytes); the figures go into --out, give the directory there");
+}
+
 // a temporary file removed when it goes out of scope
 class TempFile {
  public:
@@ -453,6 +491,7 @@ class TempFile {
 
 void plot(const PlotOptions& opt) {
   // every input is checked before anything runs
+  check_prefix(opt.prefix);
   std::vector<Run> runs;
   for (const std::string& dir : opt.dirs) runs.push_back(read_run(dir));
   if (runs.size() > 1 && opt.out.empty()) {
@@ -496,7 +535,9 @@ void add_plot(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", opt->out,
                   "Output directory (default with one DIR: DIR; required with several)");
-  cmd->add_option("--prefix", opt->prefix, "Prefix of the figure file names (e.g. case1_rac_)");
+  cmd->add_option("--prefix", opt->prefix,
+                  "Prefix of the figure file names (e.g. case1_rac_): a plain file-name prefix, "
+                  "no '/'");
   cmd->callback([opt]() { plot(*opt); });
 }
 

@@ -384,6 +384,10 @@ def main(argv):
     parser.add_argument("--format", default="png", choices=["png", "pdf", "svg"])
     parser.add_argument("--prefix", default="", help="prefix of the figure file names")
     args = parser.parse_args(argv)
+    only_dots = args.prefix != "" and args.prefix.strip(".") == ""
+    if args.prefix != os.path.basename(args.prefix) or "\0" in args.prefix or only_dots:
+        sys.exit(f"uvms_plot.py: --prefix {args.prefix!r} must be a plain file-name prefix "
+                 "(no directory separator, not only dots)")
 
     with open(args.geometry) as f:
         job = json.load(f)

@@ -140,6 +140,12 @@ void expect_bad_input(const RunResult& r, const std::vector<std::string>& what) 
   EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
+// a stand-in script that keeps the job file it is given in --out as job.json
+const char* kJobStub =
+    "import shutil, sys\n"
+    "a = sys.argv[1:]\n"
+    "shutil.copy(a[a.index('--geometry') + 1], a[a.index('--out') + 1] + '/job.json')\n";
+
 TEST_F(Plot, OneRunGivesThePapersFiguresInItsDirectory) {
   const fs::path run_copy = copy_run("rac");
   const RunResult r = run("plot " + shell_quote(run_copy.string()));
@@ -454,6 +460,28 @@ TEST_F(Plot, AMissingUvmsPlotScriptIsAnErrorNamingIt) {
   EXPECT_NE(r.err.find("UVMS_PLOT_SCRIPT=" + missing), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("no such file"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "o" / "vehicle.png"));
+}
+
+// --prefix is a plain file-name prefix: the figures stay in --out
+TEST_F(Plot, APrefixThatIsNotAPlainFileNamePrefixIsRefused) {
+  const fs::path out = dir_ / "a" / "b";
+  for (const std::string& prefix :
+       {std::string("../../x"), std::string("/tmp/x"), std::string("sub/"), std::string("..\\x"),
+        std::string("."), std::string(".."), std::string("..."), std::string(300, 'p')}) {
+    const RunResult r = run("plot " + run_dir("rac") + " --out " + shell_quote(out.string()) +
+                            " --prefix " + shell_quote(prefix));
+    expect_bad_input(r, {"--prefix", "plain file-name prefix"});
+    EXPECT_LT(r.err.size(), 400u) << "a long prefix is not echoed whole";
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "xvehicle.png"));
+  EXPECT_FALSE(fs::exists(out));  // refused before anything was made
+
+  // dots inside a prefix are fine
+  write_file(dir_ / "stub.py", kJobStub);
+  const RunResult ok =
+      run("plot " + run_dir("rac") + " --out " + shell_quote(out.string()) + " --prefix v1.2_",
+          "UVMS_PLOT_SCRIPT=" + shell_quote((dir_ / "stub.py").string()));
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
 }
 
 }  // namespace
