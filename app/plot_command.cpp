@@ -10,13 +10,16 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -66,6 +69,12 @@ struct Run {
   std::vector<std::string> header;
   std::vector<double> first, last;  // the first and the last data rows
   int rows = 0;
+  // per column: the data row (0-based) of its first non-finite value (-1: none) and that value
+  std::vector<int> first_bad_row;
+  std::vector<double> first_bad_value;
+  // the row before each row in which some column's first non-finite value lies: the last row
+  // drawn if the figures stop there
+  std::map<int, std::vector<double>> row_before;
 };
 
 std::string read_text(const std::string& path) {
@@ -132,12 +141,48 @@ void read_log(Run& run) {
       }
       row[c] = *x;
     }
-    if (run.rows == 0) run.first = row;
+    if (run.rows == 0) {
+      run.first = row;
+      run.first_bad_row.assign(row.size(), -1);
+      run.first_bad_value.assign(row.size(), 0.0);
+    }
+    // a column's first nan or inf: remember the row before, where the figures may have to stop
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      if (std::isfinite(row[c]) || run.first_bad_row[c] >= 0) continue;
+      run.first_bad_row[c] = run.rows;
+      run.first_bad_value[c] = row[c];
+      if (run.rows > 0 && !run.row_before.contains(run.rows)) run.row_before[run.rows] = run.last;
+    }
     run.last = std::move(row);
     ++run.rows;
   }
   if (line_no == 0) throw InputError(run.log_path, 0, "", "empty file, expected a header row");
   if (run.rows == 0) throw InputError(run.log_path, 0, "", "no data rows after the header");
+}
+
+// summary.json as JSON; a syntax error is reported at its line, with a word on NaN and Infinity,
+// which JSON does not have (`uvms run` writes null for a non-finite number)
+json parse_summary(const std::string& path) {
+  const std::string text = read_text(path);
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    const std::size_t at = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
+    const std::size_t line_start = text.rfind('\n', at == 0 ? 0 : at - 1);
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+    const std::size_t column = at - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
+    // the token that failed, to recognise NaN and Infinity
+    std::size_t token = at;
+    while (token > 0 && std::isalpha(static_cast<unsigned char>(text[token - 1]))) --token;
+    const std::string_view rest = std::string_view(text).substr(token);
+    const bool non_finite = rest.starts_with("NaN") || rest.starts_with("nan") ||
+                            rest.starts_with("Infinity") || rest.starts_with("inf");
+    throw InputError(path, line, "",
+                     "not valid JSON (column " + std::to_string(column) + ")" +
+                         (non_finite ? ": JSON has no NaN or Infinity (`uvms run` writes null "
+                                       "for a non-finite number)"
+                                     : ""));
+  }
 }
 
 Run read_run(const std::string& dir) {
@@ -157,11 +202,7 @@ Run read_run(const std::string& dir) {
     }
   }
   read_log(run);
-  try {
-    run.summary = json::parse(read_text(run.summary_path));
-  } catch (const json::parse_error& e) {
-    throw InputError(run.summary_path, 0, "", std::string("not valid JSON: ") + e.what());
-  }
+  run.summary = parse_summary(run.summary_path);
   if (!run.summary.is_object()) {
     throw InputError(run.summary_path, 0, "", "not a JSON object (written by `uvms run`?)");
   }
@@ -240,6 +281,7 @@ json describe_run(const Run& run) {
                            find_column(run.header, rate.names()[l.cmd]) < 0 &&
                            find_column(run.header, torque.names()[l.cmd]) >= 0;
   const RunLog& names = torque_mode ? torque : rate;
+  std::vector<int> drawn;  // every column a figure draws
   auto require = [&](int first, int count) {
     std::vector<int> out;
     for (int i = 0; i < count; ++i) {
@@ -251,6 +293,7 @@ json describe_run(const Run& run) {
                              model_name + "; docs/scenario_format.md)");
       }
       out.push_back(c);
+      drawn.push_back(c);
     }
     return out;
   };
@@ -264,6 +307,37 @@ json describe_run(const Run& run) {
     require(l.tip_des[a], 3);
     require(l.tip[a], 3);
     require(l.tip_err[a], 3);
+  }
+
+  // a diverged run: the figures stop before the first nan or inf in a drawn column (the earliest
+  // row, the leftmost column in it); nothing to draw if that is the first row
+  const int t_col = find_column(run.header, "t_s");
+  int rows = run.rows, bad_col = -1;
+  for (int c : drawn) {
+    const int r = run.first_bad_row[c];
+    if (r >= 0 && (r < rows || (r == rows && c < bad_col))) {
+      rows = r;
+      bad_col = c;
+    }
+  }
+  const std::vector<double>* last = &run.last;  // the last row drawn
+  std::string cut_note;
+  if (bad_col >= 0) {
+    const double x = run.first_bad_value[bad_col];
+    const std::string value = std::isnan(x) ? "nan" : x > 0 ? "inf" : "-inf";
+    const int line = rows + 2;  // the header is line 1, data row 0 line 2
+    if (rows == 0) {
+      throw InputError(run.log_path, line, "column " + run.header[bad_col],
+                       "'" + value + "' in the first data row: nothing finite to draw");
+    }
+    last = &run.row_before.at(rows);
+    std::ostringstream t_last;
+    t_last << (*last)[t_col];
+    cut_note = " · up to t = " + t_last.str() + " s (diverged)";
+    std::cerr << "uvms plot: warning: " << run.log_path << ":" << line << ": column "
+              << run.header[bad_col] << ": " << value << ", the first non-finite value the figures "
+              << "draw (the run diverged): drawing only what comes before it, " << rows << " of "
+              << run.rows << " rows, t <= " << t_last.str() << " s\n";
   }
 
   // labels: "case1 · rac", "(torque)" in torque mode, then the other overrides
@@ -290,9 +364,17 @@ json describe_run(const Run& run) {
   }
   std::string with_overrides = label;
   for (const std::string& o : extra) with_overrides += " · " + o;
+  with_overrides += cut_note;
   const std::string controller_name = type == "rac"         ? "resolved acceleration control"
                                       : type == "kinematic" ? "kinematic baseline"
                                                             : type;
+
+  // the bands as numbers: anything else (null where `uvms run` had NaN, a string) is not stated
+  json bands = json::object();
+  for (const auto& [key, value] : run.summary["bands"].items()) {
+    const bool number = value.is_number() && std::isfinite(value.get<double>());
+    bands[key] = number ? value : json(nullptr);
+  }
 
   json arms = json::array();
   for (int a = 0; a < model.narms(); ++a) {
@@ -322,7 +404,7 @@ json describe_run(const Run& run) {
   State state(model);
   const Vec3 half = 0.5 * model.bodies[0].box;
   json frames = json::array();
-  for (const std::vector<double>* row : {&run.first, &run.last}) {
+  for (const std::vector<double>* row : {&run.first, last}) {
     const std::vector<double>& v = *row;
     state.r0 = Vec3(v[base[0]], v[base[1]], v[base[2]]);
     state.q0 = Eigen::Quaterniond(rpy_to_matrix(Vec3(v[base[3]], v[base[4]], v[base[5]])));
@@ -344,7 +426,7 @@ json describe_run(const Run& run) {
     }
     json tips = json::array();
     for (int a = 0; a < model.narms(); ++a) tips.push_back(json_vector(data.tip_position[a]));
-    frames.push_back({{"t_s", v[find_column(run.header, "t_s")]},
+    frames.push_back({{"t_s", v[t_col]},
                       {"base_position", json_vector(state.r0)},
                       {"box_corners", corners},
                       {"links", links},
@@ -354,13 +436,14 @@ json describe_run(const Run& run) {
   return {{"dir", run.dir.string()},
           {"log", run.log_path},
           {"summary", run.summary_path},
-          {"rows", run.rows},
+          {"rows", rows},  // the rows to draw: all, or those before the first non-finite one
+          {"rows_in_log", run.rows},
           {"model", model_name},
           {"scenario", string_at(settings, "scenario")},
           {"label", with_overrides},
           {"title", with_overrides + (controller_name.empty() ? "" : " — " + controller_name)},
           {"cmd_unit", torque_mode ? "N m" : "rad/s"},
-          {"bands", run.summary["bands"]},
+          {"bands", bands},
           {"arms", arms},
           {"geometry", {{"box_edges_m", json_vector(model.bodies[0].box)}, {"frames", frames}}}};
 }

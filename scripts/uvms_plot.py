@@ -14,10 +14,12 @@ Needs matplotlib (and numpy, which it pulls in); nothing else beyond the standar
 
 import argparse
 import csv
+import itertools
 import json
 import math
 import os
 import sys
+import tempfile
 
 import matplotlib
 
@@ -29,6 +31,8 @@ from matplotlib.ticker import MaxNLocator  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
 
 DPI = 100
+UMASK = os.umask(0o022)
+os.umask(UMASK)
 ELEV, AZIM, ZOOM = 25, -145, 1.0  # the 3D view: from behind, port side, above
 # width, height in inches; × DPI gives the PNG's pixels
 SIZES = {
@@ -67,20 +71,31 @@ def panel(i):
     return "(" + chr(ord("a") + i) + ")"
 
 
-def read_log(path):
-    """log.csv as {column name: numpy array}."""
+def read_log(path, nrows):
+    """The first nrows rows of log.csv as {column name: numpy array}: `uvms plot` gives fewer
+    than the log holds when a drawn column turns nan or inf (a diverged run)."""
     with open(path, newline="") as f:
         reader = csv.reader(f)
         header = next(reader)
-        rows = [[float(x) for x in row] for row in reader]
+        rows = [[float(x) for x in row] for row in itertools.islice(reader, nrows)]
     data = np.array(rows, dtype=float).reshape(len(rows), len(header))
     return {name: data[:, i] for i, name in enumerate(header)}
 
 
+def end_time(t):
+    """The time axis' end: the last logged time, 1 s when that is 0 (a run cut at its first row)."""
+    return float(t[-1]) if len(t) and t[-1] > 0 else 1.0
+
+
+def is_number(v):
+    """A finite int or float (not a bool, not None: summary.json's null for NaN)."""
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
 def band_value(bands, key):
-    """A band from summary.json's `bands`, or None when not stated (negative or absent)."""
+    """A band from summary.json's `bands`, or None when not stated (negative, null or absent)."""
     v = bands.get(key)
-    return v if isinstance(v, (int, float)) and v >= 0 else None
+    return v if is_number(v) and v >= 0 else None
 
 
 def no_band(value):
@@ -107,7 +122,7 @@ def draw_tip_bands(ax, bands, t_end):
     late = band_value(bands, "tip_position_late")
     late_after = bands.get("late_after", 20.0)
     draw_band(ax, whole, 0.0, t_end, f"paper band ±{whole:g} m" if whole is not None else "")
-    if late is not None and late_after < t_end:
+    if late is not None and is_number(late_after) and late_after < t_end:
         draw_band(ax, late, late_after, t_end, f"paper band ±{late:g} m, t ≥ {late_after:g} s",
                   LATE_BAND_COLOR)
 
@@ -123,9 +138,20 @@ def finish_axes(ax, title, ylabel, t_end, xlabel=True, legend_loc="best", ncol=1
 
 
 def save(fig, out_dir, prefix, name, fmt):
+    """Writes the figure under a temporary name in out_dir, then renames it in place: a figure
+    file is either the old one or the whole new one, never half written."""
     path = os.path.join(out_dir, f"{prefix}{name}.{fmt}")
-    fig.savefig(path, dpi=DPI, format=fmt)
-    plt.close(fig)
+    fd, tmp = tempfile.mkstemp(dir=out_dir, prefix=f".{prefix}{name}.", suffix=f".{fmt}.tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            fig.savefig(f, dpi=DPI, format=fmt)
+        os.chmod(tmp, 0o666 & ~UMASK)  # mkstemp's file is private; a figure is not
+        os.replace(tmp, path)
+    except BaseException:
+        os.unlink(tmp)
+        raise
+    finally:
+        plt.close(fig)
     print(f"wrote {path}")
 
 
@@ -140,7 +166,7 @@ def figure_note(run, which):
 def plot_vehicle(run, log, out_dir, prefix, fmt):
     """Figs. 6 and 8: thrust force and torque inputs, base position and attitude errors."""
     t = log["t_s"]
-    t_end = float(t[-1]) if len(t) else 1.0
+    t_end = end_time(t)
     bands = run["bands"]
     fig, axes = plt.subplots(2, 2, figsize=SIZES["vehicle"], dpi=DPI, layout="constrained")
     ax = axes.flat
@@ -168,7 +194,7 @@ def plot_vehicle(run, log, out_dir, prefix, fmt):
 def plot_arms(run, log, out_dir, prefix, fmt):
     """Figs. 7 and 9: joint commands per arm, end-tip positions, end-tip errors per arm."""
     t = log["t_s"]
-    t_end = float(t[-1]) if len(t) else 1.0
+    t_end = end_time(t)
     arms = run["arms"]
     n = len(arms)
     half_rows = max(1, math.ceil(n / 2))
@@ -329,7 +355,7 @@ def plot_comparison_tips(runs, logs, out_dir, prefix, fmt):
             if arm["tag"] not in tags:
                 tags.append(arm["tag"])
                 names[arm["tag"]] = arm["name"]
-    t_end = max(float(log["t_s"][-1]) for log in logs)
+    t_end = max(end_time(log["t_s"]) for log in logs)
     ncols = max(1, len(tags))
     fig, axes = plt.subplots(3, ncols, figsize=SIZES["comparison_tips"], dpi=DPI, sharex=True,
                              squeeze=False, layout="constrained")
@@ -351,7 +377,7 @@ def plot_comparison_tips(runs, logs, out_dir, prefix, fmt):
 
 def plot_comparison_base(runs, logs, out_dir, prefix, fmt):
     """Base position (left) and attitude (right) errors of every run, per axis."""
-    t_end = max(float(log["t_s"][-1]) for log in logs)
+    t_end = max(end_time(log["t_s"]) for log in logs)
     fig, axes = plt.subplots(3, 2, figsize=SIZES["comparison_base"], dpi=DPI, sharex=True,
                              layout="constrained")
     bands = runs[0]["bands"]
@@ -395,7 +421,7 @@ def main(argv):
     if len(runs) != len(args.dirs):
         sys.exit(f"uvms_plot.py: {args.geometry} describes {len(runs)} runs, "
                  f"{len(args.dirs)} directories given")
-    logs = [read_log(run["log"]) for run in runs]
+    logs = [read_log(run["log"], run["rows"]) for run in runs]
     os.makedirs(args.out, exist_ok=True)
     if len(runs) == 1:
         plot_vehicle(runs[0], logs[0], args.out, args.prefix, args.format)
@@ -407,4 +433,10 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    try:
+        main(sys.argv[1:])
+    except Exception as e:  # one line, not a traceback, unless asked for
+        if os.environ.get("UVMS_PLOT_DEBUG"):
+            raise
+        sys.exit(f"uvms_plot.py: error: {type(e).__name__}: {e} "
+                 "(UVMS_PLOT_DEBUG=1 shows the traceback)")

@@ -1,9 +1,11 @@
 // `uvms plot` (design §8), run as a program on short runs of case 1: the figures of one run and
 // the comparison of two are valid PNGs of the documented pixel sizes with something drawn in
 // them; the geometry handed to the script is the robot's forward kinematics at the first and the
-// last tick; a bad run directory, log.csv or summary.json, a missing plot script and a Python
-// without matplotlib each give one clear message and a non-zero exit. The tests need matplotlib
-// (scripts/install-deps.sh installs it): without it they fail with the tool's message.
+// last tick; a bad run directory, log.csv or summary.json, a --prefix that is not a plain file-name
+// prefix, a missing plot script and a Python without matplotlib each give one clear message and a
+// non-zero exit; a diverged run is drawn up to its first non-finite value; figures are renamed into
+// place; the script is found from a build or a copy of the tool anywhere. The tests need
+// matplotlib (scripts/install-deps.sh installs it): without it they fail with the tool's message.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -138,6 +140,38 @@ void expect_bad_input(const RunResult& r, const std::vector<std::string>& what) 
   EXPECT_EQ(r.err.rfind("uvms: error: ", 0), 0u) << r.err;
   for (const std::string& w : what) EXPECT_NE(r.err.find(w), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+// the log's lines, header first
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::vector<std::string> cells_of(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream s(line);
+  for (std::string c; std::getline(s, c, ',');) out.push_back(c);
+  return out;
+}
+
+// `log` with the cell of data row `row` (0-based) in `column` set to `value`
+std::string with_cell(const std::string& log, int row, const std::string& column,
+                      const std::string& value) {
+  std::vector<std::string> lines = lines_of(log);
+  const std::vector<std::string> header = cells_of(lines.front());
+  const auto at = std::find(header.begin(), header.end(), column);
+  EXPECT_NE(at, header.end()) << column;
+  std::vector<std::string> cells = cells_of(lines.at(row + 1));
+  cells.at(at - header.begin()) = value;
+  std::string line;
+  for (std::size_t c = 0; c < cells.size(); ++c) line += (c ? "," : "") + cells[c];
+  lines[row + 1] = line;
+  std::string out;
+  for (const std::string& l : lines) out += l + '\n';
+  return out;
 }
 
 // a stand-in script that keeps the job file it is given in --out as job.json
@@ -482,6 +516,97 @@ TEST_F(Plot, APrefixThatIsNotAPlainFileNamePrefixIsRefused) {
       run("plot " + run_dir("rac") + " --out " + shell_quote(out.string()) + " --prefix v1.2_",
           "UVMS_PLOT_SCRIPT=" + shell_quote((dir_ / "stub.py").string()));
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
+}
+
+// a diverged run (nan or inf in the log, null in summary.json where `uvms run` had NaN) is drawn
+// up to its first non-finite value in a drawn column, with a warning naming it; nothing is drawn
+// if that is in the first row
+TEST_F(Plot, ADivergedRunIsDrawnUpToItsFirstNonFiniteValue) {
+  const fs::path bad = copy_run("rac");
+  const fs::path log_path = bad / "log.csv";
+  const std::string good = read_file(log_path);
+  const std::vector<std::string> lines = lines_of(good);
+  const int rows = static_cast<int>(lines.size()) - 1;
+  ASSERT_GT(rows, 10);
+  const int cut = rows / 2;
+  std::string log = with_cell(good, cut, "base_x_m", "nan");
+  log = with_cell(log, cut + 1, "tipR_err_x_m", "inf");
+  log = with_cell(log, rows - 1, "thrust_fx_N", "-inf");
+  log = with_cell(log, 3, "cond_W", "nan");  // a column no figure draws
+  write_file(log_path, log);
+  json summary = json::parse(read_file(bad / "summary.json"));
+  summary["bands"]["tip_position"] = nullptr;
+  summary["bands"]["late_after"] = nullptr;
+  summary["bands"]["base_position"] = "wide";
+  write_file(bad / "summary.json", summary.dump(2));
+
+  // what the script is given: the rows before the nan, the last frame at the row before it
+  write_file(dir_ / "stub.py", kJobStub);
+  const fs::path out = dir_ / "stub_out";
+  RunResult r = run("plot " + shell_quote(bad.string()) + " --out " + shell_quote(out.string()),
+                    "UVMS_PLOT_SCRIPT=" + shell_quote((dir_ / "stub.py").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string where = log_path.string() + ":" + std::to_string(cut + 2) + ": column base_x_m";
+  EXPECT_NE(r.err.find("warning: " + where + ": nan"), std::string::npos) << r.err;
+  const json job = json::parse(read_file(out / "job.json"));
+  const json& run0 = job["runs"][0];
+  EXPECT_EQ(run0["rows"], cut);
+  EXPECT_EQ(run0["rows_in_log"], rows);
+  EXPECT_DOUBLE_EQ(run0["geometry"]["frames"][1]["t_s"].get<double>(),
+                   std::strtod(cells_of(lines[cut])[0].c_str(), nullptr));
+  EXPECT_NE(run0["title"].get<std::string>().find("diverged"), std::string::npos);
+  EXPECT_TRUE(run0["bands"]["tip_position"].is_null());
+  EXPECT_TRUE(run0["bands"]["base_position"].is_null());
+
+  // drawn by the real script: the three figures, no traceback
+  r = run("plot " + shell_quote(bad.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("Traceback"), std::string::npos) << r.err;
+  expect_figure(bad / "vehicle.png", 1200, 800);
+  expect_figure(bad / "arms.png", 1200, 1200);
+  expect_figure(bad / "robot3d.png", 1200, 600);
+
+  // in the first row: nothing to draw
+  write_file(log_path, with_cell(good, 0, "q_right_1_rad", "inf"));
+  expect_bad_input(run("plot " + shell_quote(bad.string()) + " --out " + shell_quote(path_of("x"))),
+                   {log_path.string() + ":2: column q_right_1_rad", "'inf'", "nothing finite"});
+  EXPECT_FALSE(fs::exists(dir_ / "x" / "vehicle.png"));
+}
+
+// summary.json with NaN (not JSON: `uvms run` writes null) is an error at its line
+TEST_F(Plot, ASummaryWithNaNIsAClearErrorAtItsLine) {
+  const fs::path bad = copy_run("rac");
+  std::string text = read_file(bad / "summary.json");
+  const std::size_t at = text.find("\"late_after\": ");
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t value = at + std::string("\"late_after\": ").size();
+  text.replace(value, text.find_first_of(",\n}", value) - value, "NaN");
+  write_file(bad / "summary.json", text);
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+  const RunResult r = run("plot " + shell_quote(bad.string()));
+  expect_bad_input(r, {(bad / "summary.json").string() + ":" + std::to_string(line) + ":",
+                       "not valid JSON", "NaN"});
+  EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << r.err;
+}
+
+// each figure is written to a temporary name and renamed into place: a figure that was a link
+// is replaced, not written through, and no temporary file is left; figures follow the umask
+TEST_F(Plot, FiguresAreRenamedIntoPlace) {
+  const fs::path out = dir_ / "figs";
+  fs::create_directories(out);
+  write_file(dir_ / "elsewhere.png", "keep");
+  fs::create_symlink(dir_ / "elsewhere.png", out / "vehicle.png");
+  const RunResult r =
+      run("plot " + run_dir("rac") + " --out " + shell_quote(out.string()), "umask 022;");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_file(dir_ / "elsewhere.png"), "keep");
+  EXPECT_FALSE(fs::is_symlink(out / "vehicle.png"));
+  expect_figure(out / "vehicle.png", 1200, 800);
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(out)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"arms.png", "robot3d.png", "vehicle.png"}));
+  EXPECT_NE(fs::status(out / "arms.png").permissions() & fs::perms::others_read, fs::perms::none);
 }
 
 }  // namespace
