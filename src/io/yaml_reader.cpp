@@ -200,6 +200,7 @@ std::string Reader::read_name(const Field& f) const {
   if (!f.node->is_scalar() || f.node->text().empty()) {
     fail(f, "expected a name, got " + describe(*f.node));
   }
+  if (auto what = name_problem(f.node->text())) fail(f, *what);
   return f.node->text();
 }
 

@@ -107,7 +107,7 @@ class Reader {
   /// true or false.
   bool read_bool(const Field& f) const;
 
-  /// A non-empty name.
+  /// A non-empty name, UTF-8 text without control characters (detail::name_problem).
   std::string read_name(const Field& f) const;
 
   /// Any scalar text (may be empty).

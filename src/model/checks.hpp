@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "uvms/model/model.hpp"
 
@@ -22,6 +23,14 @@ std::string format_number(double x);
 /// Symmetric (relative tolerance 1e-9) and positive definite, or with `definite` false positive
 /// semidefinite (smallest eigenvalue ≥ −1e-12 × largest magnitude).
 std::optional<std::string> symmetric_problem(const Mat3& A, bool definite);
+
+/// A name (of a model, body, joint, thruster or arm) must be UTF-8 text without control
+/// characters: names become MJCF attributes (XML 1.0 has no way to write U+0000-U+001F except
+/// tab, line feed and carriage return, which attribute normalisation turns into spaces), JSON
+/// strings and messages on a terminal. Refused: malformed UTF-8 (overlong forms, surrogates, code
+/// points past U+10FFFF), U+0000-U+001F, U+007F-U+009F, U+FFFE and U+FFFF. The problem names the
+/// offending byte or code point and its byte offset, never the name itself.
+std::optional<std::string> name_problem(std::string_view name);
 
 /// dead_band ≥ 0, max_voltage > dead_band, finite coefficients, forward thrust at +max_voltage
 /// > 0 and reverse thrust at −max_voltage < 0, each branch strictly increasing in v over its

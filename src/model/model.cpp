@@ -51,6 +51,47 @@ std::optional<std::string> symmetric_problem(const Mat3& A, bool definite) {
          format_number(eig[2]) + ")";
 }
 
+std::optional<std::string> name_problem(std::string_view name) {
+  const auto hex = [](unsigned value, int digits) {
+    char buffer[16];
+    std::snprintf(buffer, sizeof buffer, "%0*X", digits, value);
+    return std::string(buffer);
+  };
+  const std::string rule = "a name must be UTF-8 text without control characters: ";
+  for (std::size_t i = 0; i < name.size();) {
+    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(name[k]); };
+    const unsigned b0 = byte(i);
+    // the sequence length and the smallest code point it may encode (no overlong forms)
+    int n = 1;
+    unsigned cp = b0, min = 0;
+    if (b0 >= 0xF0 && b0 <= 0xF4) {
+      n = 4, cp = b0 & 0x07u, min = 0x10000;
+    } else if (b0 >= 0xE0 && b0 <= 0xEF) {
+      n = 3, cp = b0 & 0x0Fu, min = 0x800;
+    } else if (b0 >= 0xC2 && b0 <= 0xDF) {
+      n = 2, cp = b0 & 0x1Fu, min = 0x80;
+    } else if (b0 >= 0x80) {
+      n = 0;
+    }
+    for (int k = 1; n > 0 && k < n; ++k) {
+      if (i + k >= name.size() || (byte(i + k) & 0xC0u) != 0x80u) {
+        n = 0;
+      } else {
+        cp = (cp << 6) | (byte(i + k) & 0x3Fu);
+      }
+    }
+    if (n == 0 || cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) {
+      return rule + "byte 0x" + hex(b0, 2) + " at offset " + std::to_string(i) +
+             " is not valid UTF-8";
+    }
+    if (cp < 0x20 || (cp >= 0x7F && cp <= 0x9F) || cp == 0xFFFE || cp == 0xFFFF) {
+      return rule + "it has U+" + hex(cp, 4) + " at offset " + std::to_string(i);
+    }
+    i += static_cast<std::size_t>(n);
+  }
+  return std::nullopt;
+}
+
 namespace {
 
 // one branch of the curve: F(v) = a2 v² + a1 v + a0 on [lo, hi], strictly increasing, with the
@@ -121,10 +162,10 @@ using detail::format_number;
   throw InputError("<model>", 0, key, what);
 }
 
-// "bodies[3]", or "bodies[3](right_link_2)" when the item has a name
+// "bodies[3]", or "bodies[3](right_link_2)" when the item has a name that can be printed
 std::string item(const char* list, int i, const std::string& name) {
   std::string s = std::string(list) + "[" + std::to_string(i) + "]";
-  if (!name.empty()) s += "(" + name + ")";
+  if (!name.empty() && !detail::name_problem(name)) s += "(" + name + ")";
   return s;
 }
 
@@ -159,7 +200,12 @@ void check_matrix(const std::string& key, const Mat3& A, bool definite) {
   if (auto what = detail::symmetric_problem(A, definite)) fail(key, *what);
 }
 
+void check_name(const std::string& key, const std::string& name) {
+  if (auto what = detail::name_problem(name)) fail(key, *what);
+}
+
 void check_unique(std::set<std::string>& names, const std::string& key, const std::string& name) {
+  check_name(key, name);
   if (!name.empty() && !names.insert(name).second) fail(key, "duplicate name '" + name + "'");
 }
 
@@ -191,6 +237,7 @@ void validate(const Model& model) {
   const int nb = model.nbodies();
   const int nj = model.njoints();
   std::set<std::string> body_names, joint_names, arm_names, thruster_names;
+  check_name("name", model.name);
 
   // environment
   check_positive("environment.fluid_density", model.environment.fluid_density);

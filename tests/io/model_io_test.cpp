@@ -519,6 +519,39 @@ TEST(ModelIoError, DuplicateNames) {
                          "duplicate body name 'vehicle'"));
 }
 
+// names become MJCF attributes, JSON strings and message text: a name must be UTF-8 without
+// control characters (docs/model_format.md), and the message does not echo the name's bytes
+TEST(ModelIoError, NamesThatXmlCannotHold) {
+  const struct {
+    std::string from, to, key, bytes;
+  } cases[] = {
+      {"name: right_1", "name: \"right\\a1\"", "arms[0].joints[0].name", "\a"},
+      {"name: right_1", "name: \"right\\t1\"", "arms[0].joints[0].name", "\t"},
+      {"name: right_1", "name: \"right\\n1\"", "arms[0].joints[0].name", "\n"},
+      {"name: right_1", "name: \"right\\x7f\"", "arms[0].joints[0].name", "\x7f"},
+      {"name: right_1", "name: \"right\\N\"", "arms[0].joints[0].name", "\xc2\x85"},
+      {"name: right_1", "name: \"right\\uFFFE\"", "arms[0].joints[0].name", "\xef\xbf\xbe"},
+      {"name: right_link_2", "name: right\xff_link_2", "arms[0].joints[1].link.name", "\xff"},
+      {"name: lateral_top,", "name: lateral\xe9top,", "thrusters[4].name", "\xe9"},
+      {"  - name: left\n", "  - name: \"left\\e[0m\"\n", "arms[1].name", "\x1b"},
+      {"name: paper_uvms", "name: \"paper\\0uvms\"", "name", std::string(1, '\0')},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.to);
+    const Edited e = edit(c.from, c.to);
+    EXPECT_TRUE(fails_with(e, c.key, "a name must be UTF-8 text without control characters"));
+    try {
+      parse_model(e.text, kSource);
+    } catch (const InputError& error) {
+      EXPECT_EQ(std::string(error.what()).find(c.bytes), std::string::npos) << error.what();
+    }
+  }
+  // XML's markup characters, comment delimiters and text beyond ASCII are fine
+  const Model model = parse_model(
+      edit("name: right_1", "name: \"<r&'ight'> -- \\u00e9\\U0001F916 -\"").text, kSource);
+  EXPECT_EQ(model.joints[0].name, "<r&'ight'> -- \xc3\xa9\xf0\x9f\xa4\x96 -");
+}
+
 TEST(ModelIoError, ArmWithZeroJoints) {
   const std::string text = kSmall.substr(0, kSmall.find("    joints:")) + "    joints: []\n";
   EXPECT_TRUE(fails_with(text, "arms[0].joints", line_of(text, "joints: []"),

@@ -126,7 +126,8 @@ struct Model {
 };
 
 /// Checks the internal consistency of a model built in code (sizes, indices, positive masses,
-/// positive definite inertias, unit axes, finite values). Throws uvms::InputError naming the
+/// positive definite inertias, unit axes, finite values, unique names that are UTF-8 text without
+/// control characters: docs/model_format.md). Throws uvms::InputError naming the
 /// offending body or joint; the file loader gives file/line messages of its own first.
 void validate(const Model& model);
 
