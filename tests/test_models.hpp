@@ -15,4 +15,9 @@ Model load_test_model(const std::string& name);
 /// {"paper_uvms", "single_arm_5dof", "three_arms"}.
 std::vector<std::string> test_model_names();
 
+/// Model file text (YAML) of a vehicle with one arm of `njoints` joints in a chain, each joint
+/// frame turned from the last so that the chain is not planar: for the tests whose depth of
+/// nesting follows the model (a 2000-joint chain nests 2000 bodies in MJCF).
+std::string chain_model_yaml(int njoints);
+
 }  // namespace uvms::test

@@ -4,6 +4,7 @@
 #include "uvms/io/mjcf_export.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <charconv>
 #include <set>
 #include <sstream>
@@ -55,9 +56,10 @@ std::string attr(const std::string& s) {
   return out;
 }
 
-// text inside an XML comment may not contain "--"
+// text inside an XML comment may not contain "--" nor end in "-" (before "-->")
 std::string comment_text(std::string s) {
   for (std::size_t i; (i = s.find("--")) != std::string::npos;) s.replace(i, 2, "- -");
+  if (!s.empty() && s.back() == '-') s += ' ';
   return s;
 }
 
@@ -113,13 +115,14 @@ class Writer {
   std::string write() {
     const Environment& env = model_.environment;
     const Vec3 g = model_.effects.gravity ? env.gravity : Vec3::Zero();
-    out_ << "<!-- " << comment_text(model_.name) << ": exported by uvms " << kVersion
-         << " (uvms export mjcf).\n"
-         << "     World frame = Sigma_I, NED (z down): gravity points along +z. Vehicle frame =\n"
-         << "     Sigma_0 at its CoM on a free joint: qpos = [r_0; quaternion w x y z; joint\n"
-         << "     angles], qvel = [CoM velocity in the world frame; angular velocity in the\n"
-         << "     vehicle frame; joint rates]. Link frames = the link frames at zero angle.\n"
-         << "     Rigid bodies only: added mass, drag and buoyancy are not exported. -->\n";
+    comment(
+        0,
+        model_.name + ": exported by uvms " + kVersion + " (uvms export mjcf).\n" +
+            "     World frame = Sigma_I, NED (z down): gravity points along +z. Vehicle frame =\n"
+            "     Sigma_0 at its CoM on a free joint: qpos = [r_0; quaternion w x y z; joint\n"
+            "     angles], qvel = [CoM velocity in the world frame; angular velocity in the\n"
+            "     vehicle frame; joint rates]. Link frames = the link frames at zero angle.\n"
+            "     Rigid bodies only: added mass, drag and buoyancy are not exported.");
     out_ << "<mujoco model=\"" << attr(model_.name) << "\">\n";
     out_ << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n";
     out_ << "  <option timestep=\"" << num(options_.timestep) << "\" integrator=\"RK4\" gravity=\""
@@ -128,9 +131,10 @@ class Writer {
     out_ << "    <flag contact=\"disable\"/>\n";
     out_ << "  </option>\n";
     if (!options_.fluid) {
-      out_ << "  <!-- MuJoCo's own fluid model (not eq. 9-12) is off: uvms export mjcf --fluid\n"
-           << "       sets density=\"" << num(env.fluid_density)
-           << "\" here and fluidshape=\"ellipsoid\" on every geom. -->\n";
+      comment(1,
+              "MuJoCo's own fluid model (not eq. 9-12) is off: exporting with the fluid option\n"
+              "       (the fluid flag of uvms export mjcf) sets density=\"" +
+                  num(env.fluid_density) + "\" here and fluidshape=\"ellipsoid\" on every geom.");
     }
     out_ << "  <default>\n";
     out_ << "    <joint damping=\"0\" armature=\"0\" frictionloss=\"0\" stiffness=\"0\"/>\n";
@@ -139,16 +143,48 @@ class Writer {
     out_ << "    <site rgba=\"1 0.2 0.2 1\"/>\n";
     out_ << "  </default>\n";
     out_ << "  <worldbody>\n";
-    write_body(0, 2);
+    write_tree();
     out_ << "  </worldbody>\n";
     out_ << "</mujoco>\n";
     return out_.str();
   }
 
  private:
-  void indent(int depth) { out_ << std::string(2 * depth, ' '); }
+  // two spaces per level, up to kMaxIndent levels: a long chain nests as deep as it is long,
+  // and full indentation would make the file grow with the square of its length
+  static constexpr int kMaxIndent = 16;
+  void indent(int depth) { out_ << std::string(2 * std::min(depth, kMaxIndent), ' '); }
 
-  void write_body(int b, int depth) {
+  // a comment whose text (which may hold names from the model file) cannot end it early
+  void comment(int depth, const std::string& text) {
+    indent(depth);
+    out_ << "<!-- " << comment_text(text) << " -->\n";
+  }
+
+  // the body tree depth first, children in body order, with an explicit stack (no recursion,
+  // whose depth would follow the longest chain): each entry is a body and its next child
+  void write_tree() {
+    std::vector<std::pair<int, std::size_t>> open;
+    open.reserve(model_.nbodies());
+    open_body(0, 2);
+    open.emplace_back(0, 0);
+    while (!open.empty()) {
+      auto& [b, next] = open.back();
+      const int depth = 2 + static_cast<int>(open.size()) - 1;
+      if (next < children_[b].size()) {
+        const int c = children_[b][next++];
+        open_body(c, depth + 1);
+        open.emplace_back(c, 0);
+      } else {
+        indent(depth);
+        out_ << "</body>\n";
+        open.pop_back();
+      }
+    }
+  }
+
+  // a body's opening tag and everything in it but its child bodies
+  void open_body(int b, int depth) {
     const Body& body = model_.bodies[b];
     indent(depth);
     if (b == 0) {
@@ -194,9 +230,6 @@ class Writer {
       out_ << "<site name=\"" << attr(site_names_.add("tip_" + model_.arms[tip_of_[b]].name))
            << "\" pos=\"" << vec(body.tip) << "\" size=\"0.01\"/>\n";
     }
-    for (int c : children_[b]) write_body(c, depth + 1);
-    indent(depth);
-    out_ << "</body>\n";
   }
 
   const Model& model_;

@@ -40,9 +40,15 @@ struct MjcfOptions {
   double timestep = 1e-3;  ///< `<option timestep>`, s (> 0)
 };
 
-/// The model as an MJCF document. Gravity is the model's environment gravity, or zero if
-/// model.effects.gravity is off. Names are the model's (bodies, joints, link geoms); the free
-/// joint is `<vehicle>_free`, sites are `thruster_<name>` and `tip_<arm>`. Throws InputError if a
+/// The model as an MJCF document: well-formed XML 1.0 in UTF-8 for every model validate()
+/// accepts. Gravity is the model's environment gravity, or zero if model.effects.gravity is off.
+/// Names are the model's (bodies, joints, link geoms), escaped in attributes (`&<>"'`) and with
+/// "--" spaced apart in comments; the free joint is `<vehicle>_free`, sites are
+/// `thruster_<name>` and `tip_<arm>`. Bodies nest as the tree does, indented two spaces a level
+/// up to 16 levels (so the text stays linear in the number of bodies for a long chain); the
+/// writer walks the tree with an explicit stack, so any depth of chain exports (MuJoCo 2.2's XML
+/// parser, tinyxml2, reads elements nested at most 100 deep: arms of up to 95 joints). Throws
+/// InputError if validate() does (a name that XML cannot hold among its reasons) or if a
 /// generated name collides with another of its kind, std::invalid_argument for a non-positive
 /// timestep.
 std::string to_mjcf(const Model& model, const MjcfOptions& options = {});
