@@ -18,6 +18,11 @@ namespace uvms::app {
 
 namespace {
 
+// the longest arm MuJoCo 2.2 reads: its XML parser (tinyxml2 before 10.0) refuses elements nested
+// deeper than 100, and an arm of n joints nests n + 4 (mujoco, worldbody, the vehicle's body, the
+// links' bodies and their children); tinyxml2 10 allows 500
+constexpr int kMujocoMaxArmJoints = 95;
+
 struct ExportOptions {
   std::string model;
   std::string out = "-";  // "-": standard output
@@ -33,6 +38,14 @@ void run_export_mjcf(const ExportOptions& opt) {
   mjcf.fluid = opt.fluid;
   mjcf.timestep = opt.timestep;
   const std::string text = to_mjcf(model, mjcf);
+  for (const Arm& arm : model.arms) {
+    if (arm.njoints > kMujocoMaxArmJoints) {
+      std::cerr << "uvms export mjcf: warning: arm '" << arm.name << "' has " << arm.njoints
+                << " joints, which nest as deep in the file; MuJoCo 2.2 reads arms of at most "
+                << kMujocoMaxArmJoints
+                << " joints (its XML parser, tinyxml2, refuses elements nested deeper than 100)\n";
+    }
+  }
 
   if (opt.out == "-") {
     std::cout << text;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "app/app_files.hpp"
+#include "test_models.hpp"
 #include "test_util.hpp"
 
 namespace uvms {
@@ -556,6 +557,20 @@ TEST_F(Cli, ExportMjcfWritesTheFileOrStandardOutput) {
   EXPECT_NE(flags.out.find("fluidshape=\"ellipsoid\""), std::string::npos);
   EXPECT_NE(flags.out.find("gravity=\"0 0 0\""), std::string::npos);
   EXPECT_NE(flags.out.find("timestep=\"0.002\""), std::string::npos);
+}
+
+// any length of arm exports; one longer than MuJoCo 2.2's XML parser reads gets a warning on
+// standard error, and a short one none
+TEST_F(Cli, ExportMjcfOfALongChainWarnsOfMujocosDepthLimit) {
+  const RunResult chain = run("export mjcf " + file("chain.yaml", test::chain_model_yaml(2000)) +
+                              " -o " + shell_quote(path("chain.xml")));
+  ASSERT_EQ(chain.exit_code, 0) << chain.err;
+  const std::string xml = read_file(path("chain.xml"));
+  EXPECT_NE(xml.rfind("</mujoco>\n"), std::string::npos);
+  EXPECT_NE(chain.err.find("warning: arm 'chain' has 2000 joints"), std::string::npos) << chain.err;
+  const RunResult shorter = run("export mjcf " + file("short.yaml", test::chain_model_yaml(95)));
+  ASSERT_EQ(shorter.exit_code, 0) << shorter.err;
+  EXPECT_EQ(shorter.err, "");
 }
 
 TEST_F(Cli, ExportMjcfOfABadModelOrWithoutAFormatFails) {

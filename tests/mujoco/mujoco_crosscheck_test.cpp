@@ -38,6 +38,7 @@
 #include "test_util.hpp"
 #include "uvms/dynamics/forward_dynamics.hpp"
 #include "uvms/io/mjcf_export.hpp"
+#include "uvms/io/model_io.hpp"
 #include "uvms/kinematics/kinematics.hpp"
 #include "uvms/model/data.hpp"
 
@@ -231,6 +232,72 @@ TEST_P(MujocoExport, KinematicsAndMassesMatch) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, MujocoExport, ::testing::ValuesIn(test::test_model_names()));
+
+// MuJoCo's tree, masses and body frames are ours (through the same check as above)
+void expect_same_tree_and_frames(const Model& model, Twin& twin, std::mt19937& rng) {
+  const mjModel& m = twin.m();
+  for (int i = 0; i < model.nbodies(); ++i) {
+    ASSERT_GE(twin.body_id(i), 0) << "body " << i;
+    const int parent = model.bodies[i].parent;
+    EXPECT_EQ(m.body_parentid[twin.body_id(i)], parent < 0 ? 0 : twin.body_id(parent));
+    EXPECT_EQ(m.body_mass[twin.body_id(i)], model.bodies[i].mass);
+  }
+  for (int j = 0; j < model.njoints(); ++j) ASSERT_GE(twin.dof_adr(j), 0) << "joint " << j;
+  const State s = test::random_state(model, rng);
+  twin.set_state(s);
+  mj_forward(&m, &twin.d());
+  forward_kinematics(model, twin.data(), s);
+  double max_error = 0.0;
+  for (int i = 0; i < model.nbodies(); ++i) {
+    const Eigen::Map<const Vec3> p(twin.d().xpos + 3 * twin.body_id(i));
+    max_error = std::max(max_error, (p - twin.data().bodies[i].p).norm());
+  }
+  // rounding grows along a chain: 1e-10 m over 10 m
+  EXPECT_LT(max_error, 1e-10);
+}
+
+// an arm of n joints nests n bodies: at the longest MuJoCo 2.2 reads (its XML parser, tinyxml2
+// before 10.0, refuses elements nested deeper than 100; tests/io/mjcf_export_test.cpp checks a
+// 2000-joint chain with libxml2), MuJoCo loads the document without a warning, and its tree,
+// masses and body frames are ours
+TEST(MujocoLongChain, LoadsAndMatches) {
+  const Model model = parse_model(test::chain_model_yaml(95), "chain.yaml");
+  mujoco_warnings().clear();
+  Twin twin(model);
+  ASSERT_TRUE(twin.loaded()) << twin.load_message();
+  EXPECT_EQ(twin.load_message(), "");
+  EXPECT_EQ(twin.m().nbody, model.nbodies() + 1);
+  EXPECT_EQ(twin.m().nv, model.nv());
+  std::mt19937 rng(43);
+  expect_same_tree_and_frames(model, twin, rng);
+  EXPECT_TRUE(mujoco_warnings().empty()) << mujoco_warnings().front();
+}
+
+// names with XML's markup characters, comment delimiters and text beyond ASCII reach MuJoCo
+// intact: it finds every body, joint and site by the model's own names
+TEST(MujocoNames, HostileNamesAreFoundByName) {
+  Model model = default_model();
+  model.name = "x -- y --> <!-- z -";
+  model.bodies[0].name = "<vehicle & \"co\">";
+  model.bodies[1].name = "it's --> ]]> <!-- -";
+  model.bodies[2].name = "&amp; &#38; &lt;";
+  model.joints[0].name = "'\"'\"";
+  model.joints[1].name = "--";
+  model.joints[2].name = "m\xc3\xa9ga \xf0\x9f\xa4\x96";
+  model.thrusters[0].name = "a>b";
+  model.arms[0].name = "bras<droit>";
+  model.arms[1].name = "-->";
+  Twin twin(model);
+  ASSERT_TRUE(twin.loaded()) << twin.load_message();
+  std::mt19937 rng(44);
+  expect_same_tree_and_frames(model, twin, rng);
+  for (const Thruster& t : model.thrusters) {
+    EXPECT_GE(mj_name2id(&twin.m(), mjOBJ_SITE, ("thruster_" + t.name).c_str()), 0) << t.name;
+  }
+  for (const Arm& a : model.arms) {
+    EXPECT_GE(mj_name2id(&twin.m(), mjOBJ_SITE, ("tip_" + a.name).c_str()), 0) << a.name;
+  }
+}
 
 struct DynamicsCase {
   std::string model;
