@@ -93,7 +93,7 @@ class Builder {
                                  text.size());
     while (true) {
       yaml_event_t event;
-      if (!yaml_parser_parse(&parser, &event)) syntax_error(parser);
+      if (!yaml_parser_parse(&parser, &event)) syntax_error(parser, text);
       const std::unique_ptr<yaml_event_t, decltype(&yaml_event_delete)> event_guard(
           &event, yaml_event_delete);
       if (event.type == YAML_STREAM_END_EVENT) break;
@@ -107,9 +107,18 @@ class Builder {
     throw InputError(source_, line, key, what);
   }
 
-  [[noreturn]] void syntax_error(const yaml_parser_t& parser) const {
+  [[noreturn]] void syntax_error(const yaml_parser_t& parser, std::string_view text) const {
     std::string what = "YAML syntax error: ";
     what += parser.problem ? parser.problem : "unreadable YAML";
+    if (parser.error == YAML_READER_ERROR) {
+      // bad bytes (not UTF-8, control characters): the reader decodes ahead of the parser, so
+      // the line comes from the offset and no key is known yet
+      const std::size_t offset = std::min<std::size_t>(parser.problem_offset, text.size());
+      const auto newlines = std::count(text.begin(), text.begin() + offset, '\n');
+      fail(static_cast<int>(newlines) + 1, "",
+           what + " (byte " + std::to_string(parser.problem_value) + " at offset " +
+               std::to_string(offset) + ")");
+    }
     if (parser.context) {
       what += std::string(" (") + parser.context + " at line " +
               std::to_string(parser.context_mark.line + 1) + ")";

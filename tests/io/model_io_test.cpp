@@ -531,8 +531,6 @@ TEST(ModelIoError, NamesThatXmlCannotHold) {
       {"name: right_1", "name: \"right\\x7f\"", "arms[0].joints[0].name", "\x7f"},
       {"name: right_1", "name: \"right\\N\"", "arms[0].joints[0].name", "\xc2\x85"},
       {"name: right_1", "name: \"right\\uFFFE\"", "arms[0].joints[0].name", "\xef\xbf\xbe"},
-      {"name: right_link_2", "name: right\xff_link_2", "arms[0].joints[1].link.name", "\xff"},
-      {"name: lateral_top,", "name: lateral\xe9top,", "thrusters[4].name", "\xe9"},
       {"  - name: left\n", "  - name: \"left\\e[0m\"\n", "arms[1].name", "\x1b"},
       {"name: paper_uvms", "name: \"paper\\0uvms\"", "name", std::string(1, '\0')},
   };
@@ -545,6 +543,13 @@ TEST(ModelIoError, NamesThatXmlCannotHold) {
     } catch (const InputError& error) {
       EXPECT_EQ(std::string(error.what()).find(c.bytes), std::string::npos) << error.what();
     }
+  }
+  // bytes that are not UTF-8 in the file itself: a syntax error at their line, before any key
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"name: right_link_2", "name: right\xff_link_2"},
+        {"name: lateral_top,", "name: lateral\xe9top,"}}) {
+    const Edited e = edit(from, to);
+    EXPECT_TRUE(fails_with(e.text, "", e.line, "YAML syntax error: invalid")) << to;
   }
   // XML's markup characters, comment delimiters and text beyond ASCII are fine
   const Model model = parse_model(
