@@ -346,7 +346,10 @@ json describe_run(const Run& run) {
   const std::string type = string_at(controller, "type");
   const std::string joint_mode =
       controller.is_object() ? string_at(controller.value("rac", json()), "joint_mode") : "";
-  std::string label = string_at(settings, "scenario");
+  // the scenario's name: `name` (scenario_to_json), `scenario` in runs written before
+  std::string label_name = string_at(settings, "name");
+  if (label_name.empty()) label_name = string_at(settings, "scenario");
+  std::string label = label_name;
   if (label.empty()) label = dir_name(run.dir);
   if (!type.empty()) label += " · " + type;
   if (joint_mode == "torque") label += " (torque)";
@@ -439,7 +442,7 @@ json describe_run(const Run& run) {
           {"rows", rows},  // the rows to draw: all, or those before the first non-finite one
           {"rows_in_log", run.rows},
           {"model", model_name},
-          {"scenario", string_at(settings, "scenario")},
+          {"scenario", label_name},
           {"label", with_overrides},
           {"title", with_overrides + (controller_name.empty() ? "" : " — " + controller_name)},
           {"cmd_unit", torque_mode ? "N m" : "rad/s"},

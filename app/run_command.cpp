@@ -13,7 +13,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -32,69 +31,6 @@ struct RunOptions {
   std::vector<std::string> overrides;
   bool quiet = false;
 };
-
-const char* name_of(ControllerSettings::Type t) {
-  return t == ControllerSettings::Type::kRac ? "rac" : "kinematic";
-}
-
-// the settings that shape the result, for summary.json
-nlohmann::json settings_json(const Scenario& sc, const RunOptions& opt) {
-  const ControllerSettings& c = sc.controller;
-  const RacSettings& r = c.rac;
-  nlohmann::json j;
-  j["scenario"] = sc.name;
-  j["source"] = sc.source;
-  j["model"] = sc.model_ref;
-  j["overrides"] = opt.overrides;
-  j["duration_s"] = sc.duration;
-  j["step_s"] = sc.step;
-  j["integrator"] = std::string(integrator_name(sc.integrator));
-  j["seed"] = sc.seed;
-  j["current_m_s"] = {sc.current.x(), sc.current.y(), sc.current.z()};
-  j["controller"] = {
-      {"type", name_of(c.type)},    {"period_s", c.period},
-      {"delay_s", c.delay},         {"added_mass_scale", c.added_mass_scale},
-      {"drag_scale", c.drag_scale},
-  };
-  if (c.type == ControllerSettings::Type::kRac) {
-    j["controller"]["rac"] = {
-        {"sdot_estimator",
-         r.sdot_estimator == RacSettings::SdotEstimator::kModel ? "model" : "momentum_difference"},
-        {"momentum_filter_hz", r.momentum_filter_hz},
-        {"wdot_term", r.wdot_term},
-        {"sr_threshold", r.sr_threshold},
-        {"sr_damping", r.sr_damping},
-        {"clamp_base", r.clamp_base},
-        {"joint_mode", r.joint_mode == RacSettings::JointMode::kVelocity ? "velocity" : "torque"},
-        {"gamma", std::vector<double>(r.gamma.data(), r.gamma.data() + r.gamma.size())},
-        {"lambda", std::vector<double>(r.lambda.data(), r.lambda.data() + r.lambda.size())},
-        {"task_weights",
-         std::vector<double>(r.task_weights.data(), r.task_weights.data() + r.task_weights.size())},
-    };
-  } else {
-    const KinematicSettings& k = c.kinematic;
-    j["controller"]["kinematic"] = {
-        {"kp", std::vector<double>(k.kp.data(), k.kp.data() + 6)},
-        {"kd", std::vector<double>(k.kd.data(), k.kd.data() + 6)},
-        {"joint_gain", k.joint_gain},
-    };
-  }
-  const SensorSettings& s = sc.sensors;
-  j["sensors"] = {{"tracker_rate_hz", s.tracker_rate_hz},
-                  {"tracker_latency_s", s.tracker_latency},
-                  {"position_noise_m", s.position_noise},
-                  {"attitude_noise_rad", s.attitude_noise},
-                  {"encoder_resolution_rad", s.encoder_resolution},
-                  {"velocity_filter_hz", s.velocity_filter_hz}};
-  const ActuatorSettings& a = sc.actuators;
-  j["actuators"] = {{"thruster_time_constant_s", a.thruster_time_constant},
-                    {"dead_band", a.dead_band == ActuatorSettings::DeadBand::kNearest ? "nearest"
-                                  : a.dead_band == ActuatorSettings::DeadBand::kZero  ? "zero"
-                                                                                      : "edge"},
-                    {"servo_bandwidth_hz", a.servo_bandwidth_hz},
-                    {"servo_integral_hz", a.servo_integral_hz}};
-  return j;
-}
 
 // SIGINT and SIGTERM ask the run to stop at its next step; the signal is kept for the exit code
 std::atomic<bool> g_stop{false};
@@ -140,7 +76,8 @@ void run(const RunOptions& opt) {
 
   if (!opt.quiet) {
     std::cerr << "uvms run: " << sc.name << " (" << sc.source << "), controller "
-              << name_of(sc.controller.type) << ", " << sc.duration << " s\n";
+              << ControllerSettings::kTypeNames[static_cast<int>(sc.controller.type)] << ", "
+              << sc.duration << " s\n";
   }
   // progress on a terminal only: a line rewritten in place
   const bool show_progress = !opt.quiet && isatty(fileno(stderr));
@@ -166,7 +103,7 @@ void run(const RunOptions& opt) {
 
   if (!csv) csv = std::make_unique<CsvStream>(files.log_temp(), log.names());  // no rows
   csv->finish();
-  const RunSummary summary = log.summarize(sc.bands, settings_json(sc, opt).dump());
+  const RunSummary summary = log.summarize(sc.bands, scenario_to_json(sc, opt.overrides));
   const bool partial = !status.completed();
   files.commit(summary.json(), partial);
 

@@ -56,6 +56,8 @@ std::string brief(std::string_view text) {
 namespace {
 
 constexpr std::string_view kCoreTag = "tag:yaml.org,2002:";
+constexpr std::string_view kStrTag = "tag:yaml.org,2002:str";
+constexpr std::string_view kNullTag = "tag:yaml.org,2002:null";
 
 // "!!str" for a core-schema tag, else the tag as written
 std::string shown_tag(std::string_view tag) {
@@ -240,11 +242,10 @@ class Builder {
         count_nodes(1, line);
         const std::string text(reinterpret_cast<const char*>(s.value), s.length);
         const std::string_view tag = s.tag ? reinterpret_cast<const char*>(s.tag) : "";
-        const bool is_text = s.style != YAML_PLAIN_SCALAR_STYLE || tag == "!" ||
-                             tag == std::string(kCoreTag) + "str";
+        const bool is_text = s.style != YAML_PLAIN_SCALAR_STYLE || tag == "!" || tag == kStrTag;
         const bool is_null = (!is_text && (text.empty() || text == "~" || text == "null" ||
                                            text == "Null" || text == "NULL")) ||
-                             tag == std::string(kCoreTag) + "null";
+                             tag == kNullTag;
         YamlNode node =
             is_null ? YamlNode(YamlNode::Kind::kNull, line) : YamlNode::scalar(text, is_text, line);
         if (s.anchor) {

@@ -211,7 +211,11 @@ std::string Reader::read_text(const Field& f) const {
 }
 
 int Reader::read_choice(const Field& f, std::initializer_list<const char*> choices) const {
-  std::vector<std::string> names(choices.begin(), choices.end());
+  return read_choice(f, choices.begin(), choices.size());
+}
+
+int Reader::read_choice(const Field& f, const char* const* choices, std::size_t n) const {
+  std::vector<std::string> names(choices, choices + n);
   if (f.node->is_scalar()) {
     const auto it = std::find(names.begin(), names.end(), f.node->text());
     if (it != names.end()) return static_cast<int>(it - names.begin());

@@ -5,6 +5,7 @@
 /// is one InputError naming the source, the dotted key path and the 1-based line.
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <initializer_list>
 #include <map>
@@ -116,6 +117,12 @@ class Reader {
   /// One of `choices` (exact spelling); returns its index.
   int read_choice(const Field& f, std::initializer_list<const char*> choices) const;
 
+  /// One of an enum's names (its table, in the enum's order, e.g. kDeadBandNames).
+  template <class Enum, std::size_t N>
+  Enum read_enum(const Field& f, const std::array<const char*, N>& names) const {
+    return static_cast<Enum>(read_choice(f, names.data(), N));
+  }
+
   /// A list of exactly n numbers.
   Eigen::VectorXd read_vector(const Field& f, int n, Sign sign = Sign::kAny) const;
 
@@ -138,6 +145,7 @@ class Reader {
                                    Sign sign = Sign::kAny) const;
 
  private:
+  int read_choice(const Field& f, const char* const* choices, std::size_t n) const;
   void require_keys(const Field& f, const std::vector<std::string_view>& allowed) const;
 
   const std::string& source_;

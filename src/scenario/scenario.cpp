@@ -336,9 +336,7 @@ void read_trajectory(const Reader& r, const Field& root, Scenario& s) {
   r.require_keys(f, keys_of("trajectory"));
   TrajectorySettings& t = s.trajectory;
   if (auto c = r.find(f, "time_law")) {
-    t.time_law = r.read_choice(*c, {"quintic", "linear"}) == 0
-                     ? TrajectorySettings::TimeLaw::kQuintic
-                     : TrajectorySettings::TimeLaw::kLinear;
+    t.time_law = r.read_enum<TrajectorySettings::TimeLaw>(*c, TrajectorySettings::kTimeLawNames);
   }
   read_optional(r, f, "start", t.start, Sign::kNonNegative);
   read_optional(r, f, "duration", t.duration, Sign::kPositive);
@@ -376,9 +374,8 @@ void read_rac(const Reader& r, const Field& controller, const Model& model, RacS
     }
   }
   if (auto c = r.find(f, "sdot_estimator")) {
-    rac.sdot_estimator = r.read_choice(*c, {"model", "momentum_difference"}) == 0
-                             ? RacSettings::SdotEstimator::kModel
-                             : RacSettings::SdotEstimator::kMomentumDifference;
+    rac.sdot_estimator =
+        r.read_enum<RacSettings::SdotEstimator>(*c, RacSettings::kSdotEstimatorNames);
   }
   read_optional(r, f, "momentum_filter_hz", rac.momentum_filter_hz, Sign::kNonNegative);
   if (auto c = r.find(f, "wdot_term")) rac.wdot_term = r.read_bool(*c);
@@ -394,9 +391,7 @@ void read_rac(const Reader& r, const Field& controller, const Model& model, RacS
     rac.max_base_angular_accel = *a;
   }
   if (auto c = r.find(f, "joint_mode")) {
-    rac.joint_mode = r.read_choice(*c, {"velocity", "torque"}) == 0
-                         ? RacSettings::JointMode::kVelocity
-                         : RacSettings::JointMode::kTorque;
+    rac.joint_mode = r.read_enum<RacSettings::JointMode>(*c, RacSettings::kJointModeNames);
   }
 }
 
@@ -404,8 +399,7 @@ void read_controller(const Reader& r, const Field& root, const Model& model,
                      ControllerSettings& c) {
   const Field f = optional_map(r, root, "controller");
   if (auto t = r.find(f, "type")) {
-    c.type = r.read_choice(*t, {"rac", "kinematic"}) == 0 ? ControllerSettings::Type::kRac
-                                                          : ControllerSettings::Type::kKinematic;
+    c.type = r.read_enum<ControllerSettings::Type>(*t, ControllerSettings::kTypeNames);
   }
   read_optional(r, f, "period", c.period, Sign::kPositive);
   read_optional(r, f, "delay", c.delay, Sign::kNonNegative);
@@ -423,10 +417,7 @@ void read_actuators(const Reader& r, const Field& root, ActuatorSettings& a) {
   const Field f = optional_map(r, root, "actuators");
   read_optional(r, f, "thruster_time_constant", a.thruster_time_constant, Sign::kNonNegative);
   if (auto c = r.find(f, "dead_band")) {
-    const int i = r.read_choice(*c, {"nearest", "zero", "edge"});
-    a.dead_band = i == 0   ? ActuatorSettings::DeadBand::kNearest
-                  : i == 1 ? ActuatorSettings::DeadBand::kZero
-                           : ActuatorSettings::DeadBand::kEdge;
+    a.dead_band = r.read_enum<ActuatorSettings::DeadBand>(*c, ActuatorSettings::kDeadBandNames);
   }
   read_optional(r, f, "servo_bandwidth_hz", a.servo_bandwidth_hz, Sign::kPositive);
   read_optional(r, f, "servo_integral_hz", a.servo_integral_hz, Sign::kNonNegative);
@@ -576,7 +567,7 @@ Scenario read_scenario(const Reader& r, const Field& root, const std::string& so
   read_optional(r, root, "duration", s.duration, Sign::kPositive);
   read_optional(r, root, "step", s.step, Sign::kPositive);
   if (auto c = r.find(root, "integrator")) {
-    s.integrator = r.read_choice(*c, {"rk4", "rk6"}) == 0 ? Integrator::rk4 : Integrator::rk6;
+    s.integrator = r.read_enum<Integrator>(*c, kIntegratorNames);
   }
   if (auto c = r.find(root, "seed")) s.seed = r.read_uint64(*c);
   s.current = s.model.environment.current;
@@ -653,7 +644,13 @@ std::string_view builtin_scenario_text(const std::string& name) {
       "no such built-in scenario; built-in scenarios: " + join_list(builtin_scenario_names()));
 }
 
-std::string scenario_to_json(const Scenario& s) {
+// the name of `value` in its enum's table
+template <class Enum, std::size_t N>
+const char* name_of(Enum value, const std::array<const char*, N>& names) {
+  return names[static_cast<std::size_t>(value)];
+}
+
+std::string scenario_to_json(const Scenario& s, const std::vector<std::string>& overrides) {
   using json = nlohmann::ordered_json;
   const RacSettings& rac = s.controller.rac;
   const KinematicSettings& kin = s.controller.kinematic;
@@ -662,7 +659,6 @@ std::string scenario_to_json(const Scenario& s) {
        ++a) {
     displacement[s.model.arms[a].name] = to_json_list(s.trajectory.displacement[a]);
   }
-  const char* dead_band[] = {"nearest", "zero", "edge"};
   json j = {
       {"name", s.name},
       {"description", s.description},
@@ -673,18 +669,17 @@ std::string scenario_to_json(const Scenario& s) {
         {"base_rpy", to_json_list(s.base_rpy)},
         {"joint_angles", to_json_list(s.joint_angles)}}},
       {"trajectory",
-       {{"time_law",
-         s.trajectory.time_law == TrajectorySettings::TimeLaw::kQuintic ? "quintic" : "linear"},
+       {{"time_law", name_of(s.trajectory.time_law, TrajectorySettings::kTimeLawNames)},
         {"start", s.trajectory.start},
         {"duration", s.trajectory.duration},
         {"displacement", displacement}}},
       {"duration", s.duration},
       {"step", s.step},
-      {"integrator", std::string(integrator_name(s.integrator))},
+      {"integrator", name_of(s.integrator, kIntegratorNames)},
       {"seed", s.seed},
       {"current", to_json_list(s.current)},
       {"controller",
-       {{"type", s.controller.type == ControllerSettings::Type::kRac ? "rac" : "kinematic"},
+       {{"type", name_of(s.controller.type, ControllerSettings::kTypeNames)},
         {"period", s.controller.period},
         {"delay", s.controller.delay},
         {"added_mass_scale", s.controller.added_mass_scale},
@@ -693,9 +688,7 @@ std::string scenario_to_json(const Scenario& s) {
          {{"gamma", to_json_list(rac.gamma)},
           {"lambda", to_json_list(rac.lambda)},
           {"task_weights", to_json_list(rac.task_weights)},
-          {"sdot_estimator", rac.sdot_estimator == RacSettings::SdotEstimator::kModel
-                                 ? "model"
-                                 : "momentum_difference"},
+          {"sdot_estimator", name_of(rac.sdot_estimator, RacSettings::kSdotEstimatorNames)},
           {"momentum_filter_hz", rac.momentum_filter_hz},
           {"wdot_term", rac.wdot_term},
           {"sr_threshold", rac.sr_threshold},
@@ -707,15 +700,14 @@ std::string scenario_to_json(const Scenario& s) {
             {"rate", rac.max_base_rate},
             {"accel", rac.max_base_accel},
             {"angular_accel", rac.max_base_angular_accel}}},
-          {"joint_mode",
-           rac.joint_mode == RacSettings::JointMode::kVelocity ? "velocity" : "torque"}}},
+          {"joint_mode", name_of(rac.joint_mode, RacSettings::kJointModeNames)}}},
         {"kinematic",
          {{"kp", to_json_list(kin.kp)},
           {"kd", to_json_list(kin.kd)},
           {"joint_gain", kin.joint_gain}}}}},
       {"actuators",
        {{"thruster_time_constant", s.actuators.thruster_time_constant},
-        {"dead_band", dead_band[static_cast<int>(s.actuators.dead_band)]},
+        {"dead_band", name_of(s.actuators.dead_band, ActuatorSettings::kDeadBandNames)},
         {"servo_bandwidth_hz", s.actuators.servo_bandwidth_hz},
         {"servo_integral_hz", s.actuators.servo_integral_hz}}},
       {"sensors",
@@ -732,6 +724,7 @@ std::string scenario_to_json(const Scenario& s) {
         {"tip_position_late", s.bands.tip_position_late},
         {"late_after", s.bands.late_after}}},
   };
+  j["overrides"] = overrides;
   return j.dump(2);
 }
 

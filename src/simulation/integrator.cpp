@@ -59,7 +59,7 @@ class HeldInput final : public StageInputs {
 }  // namespace
 
 std::string_view integrator_name(Integrator method) {
-  return method == Integrator::rk6 ? "rk6" : "rk4";
+  return kIntegratorNames[static_cast<std::size_t>(method)];
 }
 
 RkWorkspace::RkWorkspace(const Model& model, int naux)

@@ -4,6 +4,7 @@
 /// (docs/scenario_format.md).
 
 #include <Eigen/Core>
+#include <array>
 #include <numbers>
 #include <vector>
 
@@ -14,6 +15,9 @@ namespace uvms {
 /// End-tip paths: straight lines from the initial tip positions to initial + displacement.
 struct TrajectorySettings {
   enum class TimeLaw { kQuintic, kLinear };
+  /// The names in scenario files and summary.json, in the enum's order (one table for the
+  /// reader, the writer and the tool).
+  static constexpr std::array<const char*, 2> kTimeLawNames = {"quintic", "linear"};
   TimeLaw time_law = TimeLaw::kQuintic;  ///< s(τ) = 10τ³ − 15τ⁴ + 6τ⁵, or s = τ
   double start = 0.0;                    ///< s, when the motion starts
   double duration = 15.0;                ///< s, how long it lasts
@@ -24,6 +28,9 @@ struct TrajectorySettings {
 struct RacSettings {
   enum class SdotEstimator { kModel, kMomentumDifference };
   enum class JointMode { kVelocity, kTorque };
+  static constexpr std::array<const char*, 2> kSdotEstimatorNames = {"model",
+                                                                     "momentum_difference"};
+  static constexpr std::array<const char*, 2> kJointModeNames = {"velocity", "torque"};
   /// Γ: position/attitude feedback of eq. 19, 6 + 6 narms entries (vehicle, then each end-tip).
   Eigen::VectorXd gamma;
   /// Λ: velocity feedback of eq. 18, same layout.
@@ -61,6 +68,7 @@ struct KinematicSettings {
 /// The controller and its own model (design §0: it may differ from the plant's).
 struct ControllerSettings {
   enum class Type { kRac, kKinematic };
+  static constexpr std::array<const char*, 2> kTypeNames = {"rac", "kinematic"};
   Type type = Type::kRac;
   double period = 0.05;  ///< T, s
   double delay = 0.0;    ///< computation delay d: a command from the sample at kT acts from kT + d

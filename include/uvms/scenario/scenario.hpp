@@ -85,8 +85,11 @@ std::vector<std::string> builtin_scenario_names();
 /// The embedded YAML text of a built-in scenario; throws InputError for an unknown name.
 std::string_view builtin_scenario_text(const std::string& name);
 
-/// Every setting of the scenario as JSON text (the file's keys, resolved: defaults filled in,
-/// angles in radians, gains as lists), for summary.json's `settings`.
-std::string scenario_to_json(const Scenario& scenario);
+/// Every setting of the scenario as it runs, as JSON text (the file's keys, resolved: defaults
+/// filled in, angles in radians, gains as lists, enums by the names the files use), then
+/// `overrides`, the `--set` texts it was loaded with: summary.json's `settings`. The one
+/// serialiser of a scenario's settings.
+std::string scenario_to_json(const Scenario& scenario,
+                             const std::vector<std::string>& overrides = {});
 
 }  // namespace uvms

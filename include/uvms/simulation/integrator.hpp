@@ -13,6 +13,7 @@
 /// the step would cut the method to first order in h.
 
 #include <Eigen/Core>
+#include <array>
 #include <string_view>
 
 #include "uvms/model/data.hpp"
@@ -26,6 +27,9 @@ enum class Integrator {
   rk4,  ///< classic Runge-Kutta, 4 stages, order 4
   rk6,  ///< Butcher's (1964), 7 stages, order 6
 };
+
+/// The names in scenario files and summary.json, in the enum's order.
+inline constexpr std::array<const char*, 2> kIntegratorNames = {"rk4", "rk6"};
 
 /// "rk4" or "rk6".
 std::string_view integrator_name(Integrator method);

@@ -3,11 +3,15 @@
 /// Settings of the plant's actuators and sensors (design §5); scenario files set them
 /// (docs/scenario_format.md).
 
+#include <array>
+
 namespace uvms {
 
 /// Plant-side actuators (design §5).
 struct ActuatorSettings {
   enum class DeadBand { kNearest, kZero, kEdge };
+  /// The names in scenario files and summary.json, in the enum's order.
+  static constexpr std::array<const char*, 3> kDeadBandNames = {"nearest", "zero", "edge"};
   double thruster_time_constant = 0.0;  ///< first-order thrust lag, s; 0 = none
   /// How the inverse thrust curve treats a demand inside the dead band's jump (design §2).
   DeadBand dead_band = DeadBand::kNearest;
