@@ -22,6 +22,25 @@ option(UVMS_STATIC_APP "Link the uvms command-line tool statically" ON)
 # MuJoCo is only for the independent-engine checks (tests/mujoco, bench/mujoco_bench.cpp): the
 # library and the tool never link it.
 option(UVMS_WITH_MUJOCO "Build the MuJoCo cross-check tests and benchmarks (needs libmujoco-dev)" ON)
+# AddressSanitizer and UndefinedBehaviorSanitizer on every target, stopping at the first report
+# (scripts/test-sanitizers.sh builds the suite so, in Debug, with clang)
+option(UVMS_SANITIZE "Build with ASan and UBSan" OFF)
+# libFuzzer harnesses of the loaders and the MJCF exporter (fuzz/; needs clang)
+option(UVMS_BUILD_FUZZERS "Build the libFuzzer harnesses (needs clang)" OFF)
+
+if(UVMS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+if(UVMS_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "UVMS_BUILD_FUZZERS needs clang (libFuzzer): configure with "
+      "-DCMAKE_CXX_COMPILER=clang++-14 (Debian's clang-14 and libclang-rt-14-dev)")
+  endif()
+  # coverage feedback for the fuzzers in everything they call
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 include(GNUInstallDirs)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -139,4 +158,7 @@ if(UVMS_BUILD_TESTS)
 endif()
 if(UVMS_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(UVMS_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libyaml-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libxml2-dev
   libmujoco-dev hyperfine
+  clang-14 libclang-rt-14-dev clang-format-14
   python3-matplotlib
 )
 

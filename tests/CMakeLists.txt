@@ -27,14 +27,17 @@ target_compile_definitions(uvms_alloc_tests PRIVATE
   UVMS_TEST_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
 gtest_discover_tests(uvms_alloc_tests DISCOVERY_TIMEOUT 60)
 
-# A tiny program built against the installed package: find_package(uvms) must work.
-add_test(NAME install.find_package_consumer
-  COMMAND ${CMAKE_COMMAND}
-    -DUVMS_BINARY_DIR=${PROJECT_BINARY_DIR}
-    -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
-    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_check
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
-set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 600)
+# A tiny program built against the installed package: find_package(uvms) must work. (Not in a
+# sanitizer or fuzzer build: the installed library would need the same instrumentation flags.)
+if(NOT UVMS_SANITIZE AND NOT UVMS_BUILD_FUZZERS)
+  add_test(NAME install.find_package_consumer
+    COMMAND ${CMAKE_COMMAND}
+      -DUVMS_BINARY_DIR=${PROJECT_BINARY_DIR}
+      -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_check
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+  set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 600)
+endif()
 
 # The cross-check against MuJoCo (design §9: an independent engine) is its own program, the only
 # one that links MuJoCo.

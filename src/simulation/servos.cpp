@@ -3,6 +3,7 @@
 
 #include <cassert>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -31,7 +32,15 @@ JointServos::JointServos(const Model& model, const ActuatorSettings& settings,
   }
   for (int j = 0; j < n; ++j) {
     if (!std::isfinite(joint_inertia[j]) || !(joint_inertia[j] > 0.0)) {
-      throw std::invalid_argument("JointServos: joint inertias must be finite and > 0");
+      char value[32];
+      std::snprintf(value, sizeof value, "%g", joint_inertia[j]);
+      throw std::invalid_argument(
+          "joint '" + model.joints[j].name +
+          "': its inertia M(6+j, 6+j) at the initial "
+          "configuration is " +
+          value +
+          ", not a finite number > 0 (the joint servo's gains are "
+          "set from it): check the masses and inertias of the links it carries");
     }
   }
   torque_limit_.resize(n);

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 namespace uvms {
 namespace {
@@ -53,6 +54,16 @@ TEST(JointServos, GainsFollowTheBandwidthAndInertia) {
   EXPECT_NEAR(servo.ki()[0], servo.kp()[0] * 2 * std::numbers::pi * 2.0, 1e-12);
   EXPECT_THROW(JointServos(model, settings, Eigen::VectorXd::Zero(1)), std::invalid_argument);
   EXPECT_THROW(JointServos(model, settings, Eigen::VectorXd::Ones(2)), std::invalid_argument);
+  // a non-finite inertia (a link of 1e308 kg) is named by its joint, not by the class
+  try {
+    JointServos(model, settings, Eigen::VectorXd::Constant(1, INFINITY));
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("joint '" + model.joints[0].name + "'"), std::string::npos) << what;
+    EXPECT_NE(what.find("is inf, not a finite number > 0"), std::string::npos) << what;
+    EXPECT_EQ(what.find("JointServos"), std::string::npos) << what;
+  }
 }
 
 TEST(JointServos, ProportionalLoopHasTheSetBandwidth) {
