@@ -50,3 +50,12 @@ if(TARGET mujoco::mujoco)
     UVMS_TEST_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
   gtest_discover_tests(uvms_mujoco_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# The bad-input corpus (tests/robustness/README.md): several hundred hostile inputs run through the
+# tool, each result classified; fails unless every one is a clear error or a sound result.
+if(TARGET uvms_app)
+  add_test(NAME robustness.corpus
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/robustness/corpus.py
+      --uvms $<TARGET_FILE:uvms_app> --jobs 1)
+  set_tests_properties(robustness.corpus PROPERTIES TIMEOUT 300)
+endif()
