@@ -1118,11 +1118,7 @@ def check_run_dir(out, partial=False):
         raise Bad(f"missing {log.name} or {summ.name} in {out.name}/")
     if partial:
         rows = sum(1 for _ in open(log, "rb")) - 1
-        text = summ.read_text()
-        try:
-            s = json.loads(text)
-        except ValueError as e:
-            raise Bad(f"{summ.name}: not valid JSON ({e})")
+        s = strict_json(summ.read_text(), summ.name)  # JSON has no NaN: null stands for one
     else:
         rows = check_log(log)
         s = strict_json(summ.read_text(), summ.name)
