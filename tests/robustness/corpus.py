@@ -296,6 +296,7 @@ def build_cases():
     ]:
         model(f"num_mass_{tag}", sub(M, "mass: 104.52", f"mass: {val}"), must_fail=fail,
               names=["vehicle.mass"])
+        cases[-1].note = f"m.yaml is paper_uvms with vehicle mass: {val}"
     for tag, old, new, fail, key in [
         ("inertia_zero", "inertia: [2.4, 2.4, 2.4]", "inertia: [0, 0, 0]", True, "vehicle.inertia"),
         ("inertia_negative", "inertia: [2.4, 2.4, 2.4]", "inertia: [2.4, 2.4, -2.4]", True, "vehicle.inertia"),
@@ -356,6 +357,7 @@ def build_cases():
     ]:
         which = -1 if tag.startswith("last_link") else 0
         model(f"num_{tag}", sub(M, old, new, which), must_fail=fail, names=[key])
+        cases[-1].note = f"m.yaml is paper_uvms with {old!r} -> {new[:80]!r}"
 
     # names
     for tag, val, fail in [
@@ -598,6 +600,7 @@ def build_cases():
         ("model_list", "model: paper_uvms", "model: [paper_uvms]", True, "model"),
     ]:
         scen(f"{tag}", sub(S, old, new), must_fail=fail, names=[key])
+        cases[-1].note = f"s.yaml is case1 (2 s) with {old!r} -> {new[:80]!r}"
     # the scenario's run name without --out: the default folder runs/<name> must stay inside runs/
     scen("name_dotdot_no_out", sub(S, "name: case1", "name: ../../x"), names=["name"], out=None)
     scen("name_ok_no_out", sub(S, "name: case1", "name: plain_name"), must_fail=False, out=None)
@@ -1506,6 +1509,8 @@ def main():
         for r in bad:
             print(f"\n[{r['cls']}] {r['id']}: {r.get('reason', '')}")
             print(f"  command: {r['command']}")
+            if r.get("note"):
+                print(f"  input: {r['note']}")
             print(f"  exit: {r.get('rc')}")
             for k in ("stderr", "stdout"):
                 s = (r.get(k) or "").strip()
