@@ -40,46 +40,6 @@ struct DynamicsOptions {
   bool no_buoyancy = false;
 };
 
-// u from a JSON file: an array of nv numbers, or an object with the one key `u` holding it
-Eigen::VectorXd load_u(const std::string& path, int nv) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(path, 0, "",
-                     std::string("cannot read the input file (") + std::strerror(errno) + ")");
-  }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    const std::size_t end = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
-    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + end, '\n'));
-    throw InputError(path, line, "", std::string("JSON syntax error: ") + e.what());
-  }
-  const nlohmann::json* value = &doc;
-  if (doc.is_object()) {
-    for (const auto& item : doc.items()) {
-      if (item.key() != "u") throw InputError(path, 0, item.key(), "unknown key (expected u)");
-    }
-    if (!doc.contains("u")) throw InputError(path, 0, "u", "missing");
-    value = &doc["u"];
-  }
-  if (!value->is_array() || static_cast<int>(value->size()) != nv) {
-    throw InputError(path, 0, "u", "must be a list of nv = " + std::to_string(nv) + " numbers");
-  }
-  Eigen::VectorXd u(nv);
-  for (int i = 0; i < nv; ++i) {
-    const nlohmann::json& x = (*value)[i];
-    if (!x.is_number() || !std::isfinite(x.get<double>())) {
-      throw InputError(path, 0, "u[" + std::to_string(i) + "]", "must be a finite number");
-    }
-    u[i] = x.get<double>();
-  }
-  return u;
-}
-
 void run_dynamics(const DynamicsOptions& opt) {
   // model with the effects the flags switch off
   Model model = load_model(opt.model);
@@ -91,13 +51,18 @@ void run_dynamics(const DynamicsOptions& opt) {
   // state and input: --u wins over the state's `u`; neither gives u = 0
   Eigen::VectorXd u;
   const State state = load_state(opt.state, model, &u);
-  if (!opt.u_file.empty()) u = load_u(opt.u_file, model.nv());
+  if (!opt.u_file.empty()) u = load_input(opt.u_file, model);
   if (u.size() == 0) u = Eigen::VectorXd::Zero(model.nv());
 
   // eq. 13: M, bias and ζ̇ through M, which is printed; this leaves the kinematics, velocities,
   // inertias and forces in data
   Data data(model);
   forward_dynamics_crba(model, data, state, u);
+  if (!data.M.allFinite() || !data.bias.allFinite() || !u.allFinite()) {
+    throw std::runtime_error(
+        "M or the bias is not finite at this state (an overflow: the state's velocities or the "
+        "model's masses, volumes or gravity are too large for double precision)");
+  }
   if (!data.zeta_dot.allFinite()) {
     throw std::runtime_error("the mass matrix is not positive definite at this state");
   }

@@ -2,7 +2,10 @@
 // MuJoCo MJCF file (include/uvms/io/mjcf_export.hpp), for cross-checks with an independent engine
 // (design §9) and side-by-side benchmarks.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cerrno>
+#include <charconv>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -13,6 +16,7 @@
 #include "commands.hpp"
 #include "uvms/io/mjcf_export.hpp"
 #include "uvms/io/model_io.hpp"
+#include "uvms/model/error.hpp"
 
 namespace uvms::app {
 
@@ -28,15 +32,31 @@ struct ExportOptions {
   std::string out = "-";  // "-": standard output
   bool fluid = false;
   bool no_gravity = false;
-  double timestep = 1e-3;
+  std::string timestep = "0.001";  // s; checked here, for a message that states the rule
 };
 
+// --timestep: a finite number in (0, 1] s
+double read_timestep(const std::string& text) {
+  double h = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, h);
+  if (ec != std::errc() || ptr != end || !std::isfinite(h) || !(h > 0.0) || h > 1.0) {
+    throw InputError("--timestep", 0, "",
+                     "must be a number of seconds in (0, 1], got '" +
+                         text.substr(0, std::min<std::size_t>(text.size(), 40)) + "'");
+  }
+  return h;
+}
+
 void run_export_mjcf(const ExportOptions& opt) {
+  const double timestep = read_timestep(opt.timestep);
+  if (opt.out.empty())
+    throw InputError("-o", 0, "", "the output file name is empty (- for standard output)");
   Model model = load_model(opt.model);
   if (opt.no_gravity) model.effects.gravity = false;
   MjcfOptions mjcf;
   mjcf.fluid = opt.fluid;
-  mjcf.timestep = opt.timestep;
+  mjcf.timestep = timestep;
   const std::string text = to_mjcf(model, mjcf);
   for (const Arm& arm : model.arms) {
     if (arm.njoints > kMujocoMaxArmJoints) {
@@ -54,7 +74,7 @@ void run_export_mjcf(const ExportOptions& opt) {
   std::ofstream out(opt.out, std::ios::binary);
   if (out) out << text;
   if (!out.good()) {
-    throw std::runtime_error("cannot write " + opt.out + " (" + std::strerror(errno) + ")");
+    throw std::runtime_error("-o: cannot write " + opt.out + " (" + std::strerror(errno) + ")");
   }
 }
 
@@ -73,8 +93,7 @@ void add_export(CLI::App& app) {
   mjcf->add_flag("--fluid", opt->fluid,
                  "Switch on MuJoCo's ellipsoid fluid model (density = the model's, viscosity 0)");
   mjcf->add_flag("--no-gravity", opt->no_gravity, "Export with zero gravity");
-  mjcf->add_option("--timestep", opt->timestep, "MuJoCo's time step, s (default 0.001)")
-      ->check(CLI::PositiveNumber);
+  mjcf->add_option("--timestep", opt->timestep, "MuJoCo's time step, s, in (0, 1] (default 0.001)");
   mjcf->callback([opt]() { run_export_mjcf(*opt); });
 }
 

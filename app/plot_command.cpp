@@ -77,7 +77,17 @@ struct Run {
   std::map<int, std::vector<double>> row_before;
 };
 
+// the most of a run's file uvms plot reads: a 40 s run's log.csv is about 1 MB
+constexpr std::uintmax_t kMaxRunFileBytes = std::uintmax_t{512} << 20;
+
 std::string read_text(const std::string& path) {
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > kMaxRunFileBytes) {
+    throw InputError(path, 0, "",
+                     "is " + std::to_string(size) + " bytes, larger than the " +
+                         std::to_string(kMaxRunFileBytes >> 20) + " MiB uvms plot reads");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "", std::string("cannot read (") + std::strerror(errno) + ")");
   std::stringstream text;
@@ -182,6 +192,11 @@ json parse_summary(const std::string& path) {
                          (non_finite ? ": JSON has no NaN or Infinity (`uvms run` writes null "
                                        "for a non-finite number)"
                                      : ""));
+  } catch (const json::exception&) {
+    // e.g. a number beyond a double's range: nlohmann gives no position
+    throw InputError(path, 0, "",
+                     "not valid JSON: a number beyond the range of a double, or another value "
+                     "JSON cannot hold");
   }
 }
 

@@ -15,6 +15,7 @@
 #include "text_file.hpp"
 #include "uvms/math/rotation.hpp"
 #include "uvms/model/error.hpp"
+#include "yaml_document.hpp"
 
 namespace uvms {
 
@@ -64,7 +65,7 @@ std::vector<std::pair<std::string, int>> top_level_keys(std::string_view text) {
 }
 
 std::string describe(const json& j) {
-  if (j.is_string()) return "the string \"" + j.get<std::string>() + "\"";
+  if (j.is_string()) return "the string \"" + detail::brief(j.get<std::string>()) + "\"";
   if (j.is_array()) return "an array of " + std::to_string(j.size());
   return std::string(j.is_object() ? "an " : "a ") + j.type_name();
 }
@@ -128,6 +129,10 @@ class StateReader {
       if (!j[i].is_number()) fail(at, "expected a number, got " + describe(j[i]));
       v[i] = j[i].get<double>();
       if (!std::isfinite(v[i])) fail(at, "must be a finite number");
+      if (std::abs(v[i]) > detail::kMaxInputMagnitude) {
+        fail(at, "magnitude " + detail::format_number(v[i]) + " beyond the limit of " +
+                     detail::format_number(detail::kMaxInputMagnitude) + " for input numbers");
+      }
     }
     return v * scale;
   }
@@ -147,18 +152,22 @@ class StateReader {
   std::vector<std::pair<std::string, int>> keys_;
 };
 
-}  // namespace
-
-State parse_state(std::string_view json_text, const std::string& source, const Model& model,
-                  Eigen::VectorXd* u_out) {
-  // syntax
-  json root;
+// the JSON document of `text`; syntax errors name the source and the line, never a library's
+// text, and quote at most a short piece of the input
+json parse_json(std::string_view json_text, const std::string& source) {
   try {
-    root = json::parse(json_text);
+    return json::parse(json_text);
   } catch (const json::parse_error& e) {
     std::string what = e.what();
     if (const auto pos = what.find("] "); what.starts_with("[json.exception") && pos != what.npos) {
       what = what.substr(pos + 2);
+    }
+    // the token nlohmann quotes ("last read: '...'") may be long: quote a short piece of it
+    if (const auto last = what.find("last read: '"); last != what.npos) {
+      const std::size_t from = last + 12, to = what.rfind('\'');
+      if (to != what.npos && to >= from) {
+        what = what.substr(0, from) + detail::brief(what.substr(from, to - from)) + "'";
+      }
     }
     throw InputError(source, line_at(json_text, e.byte), "", "JSON syntax error: " + what);
   } catch (const json::exception& e) {
@@ -167,12 +176,23 @@ State parse_state(std::string_view json_text, const std::string& source, const M
     const std::size_t open = what.find('\'');
     const std::size_t close = what.rfind('\'');
     int line = 0;
+    std::string token;
     if (open != what.npos && close > open) {
-      const std::size_t at = json_text.find(what.substr(open + 1, close - open - 1));
+      token = what.substr(open + 1, close - open - 1);
+      const std::size_t at = json_text.find(token);
       if (at != json_text.npos) line = line_at(json_text, at + 1);
     }
-    throw InputError(source, line, "", "bad number: " + what.substr(what.find("] ") + 2));
+    throw InputError(source, line, "",
+                     "bad number '" + detail::brief(token) + "' (beyond the range of a double)");
   }
+}
+
+}  // namespace
+
+State parse_state(std::string_view json_text, const std::string& source, const Model& model,
+                  Eigen::VectorXd* u_out) {
+  // syntax
+  const json root = parse_json(json_text, source);
   if (!root.is_object()) {
     throw InputError(source, 1, "", "expected a JSON object, got " + describe(root));
   }
@@ -217,6 +237,21 @@ State parse_state(std::string_view json_text, const std::string& source, const M
 
 State load_state(const std::string& path, const Model& model, Eigen::VectorXd* u_out) {
   return parse_state(detail::read_text_file(path, "state file"), path, model, u_out);
+}
+
+Eigen::VectorXd parse_input(std::string_view json_text, const std::string& source,
+                            const Model& model) {
+  const json root = parse_json(json_text, source);
+  const int nv = model.nv();
+  // a bare array, or an object with the one key u
+  const json wrapped = root.is_object() ? root : json{{"u", root}};
+  const StateReader r(source, root.is_object() ? json_text : std::string_view(), wrapped);
+  r.require_keys({"u"});
+  return r.read_vector("u", nv);
+}
+
+Eigen::VectorXd load_input(const std::string& path, const Model& model) {
+  return parse_input(detail::read_text_file(path, "u file"), path, model);
 }
 
 }  // namespace uvms

@@ -37,6 +37,7 @@ struct Fd {
 
 std::string read_text_file(const std::string& path, const std::string& what,
                            const std::string& hint) {
+  if (path.empty()) throw InputError("''", 0, "", "the " + what + "'s name is empty");
   // non-blocking open: a FIFO with no writer must not hang before fstat can refuse it
   const Fd file{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
   if (file.fd < 0) {

@@ -61,7 +61,7 @@ constexpr std::string_view kNullTag = "tag:yaml.org,2002:null";
 
 // "!!str" for a core-schema tag, else the tag as written
 std::string shown_tag(std::string_view tag) {
-  if (tag.starts_with(kCoreTag)) return "!!" + std::string(tag.substr(kCoreTag.size()));
+  if (tag.starts_with(kCoreTag)) return brief("!!" + std::string(tag.substr(kCoreTag.size())));
   return brief(tag);
 }
 

@@ -160,6 +160,10 @@ double Reader::read_number(const Field& f, Sign sign) const {
     fail(f, "expected a number, got '" + brief(text) + "'");
   }
   if (!std::isfinite(x)) fail(f, "must be a finite number, got " + brief(text));
+  if (std::abs(x) > kMaxInputMagnitude) {
+    fail(f, "magnitude " + brief(text) + " beyond the limit of " +
+                format_number(kMaxInputMagnitude) + " for input numbers");
+  }
   if (sign == Sign::kPositive && !(x > 0.0)) fail(f, "must be > 0, got " + brief(text));
   if (sign == Sign::kNonNegative && x < 0.0) fail(f, "must be >= 0, got " + brief(text));
   return x;

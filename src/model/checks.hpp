@@ -17,6 +17,12 @@ struct Problem {
   std::string what;
 };
 
+/// The largest magnitude a number in an input file may have. SI values of a robot, its water and
+/// its runs lie far inside it, and products of two such numbers stay finite: a mass or gravity of
+/// 1e308 would turn the weight, the trim or the mass matrix into inf (files are refused at the
+/// number instead).
+inline constexpr double kMaxInputMagnitude = 1e12;
+
 /// Shortest round-trip-ish text of a number for messages (up to 10 significant digits).
 std::string format_number(double x);
 

@@ -479,6 +479,22 @@ void check_timing(const Reader& r, const Field& root, const Scenario& s,
                          " s / period " + format_number(T) + " s); at most " +
                          format_number(kMaxTicksPerRun) + " are allowed");
   }
+  // the tracker's samples per step and in flight: bounded work per step, bounded memory
+  const Field sensors = at(r, root, "sensors");
+  const double rate = s.sensors.tracker_rate_hz;
+  if (rate * h > kMaxTrackerSamplesPerStep) {
+    r.fail(at(r, sensors, "tracker_rate_hz"),
+           "at most " + format_number(kMaxTrackerSamplesPerStep) +
+               " tracker samples per integration step: must be <= " +
+               format_number(kMaxTrackerSamplesPerStep / h) + " Hz with the step " +
+               format_number(h) + " s, got " + format_number(rate));
+  }
+  if (std::floor(s.sensors.tracker_latency * rate) >= kMaxTrackerSamplesInFlight) {
+    r.fail(at(r, sensors, "tracker_latency"),
+           "at most " + format_number(kMaxTrackerSamplesInFlight) +
+               " tracker samples in flight: latency x rate must be below it, got " +
+               format_number(s.sensors.tracker_latency * rate));
+  }
   if (s.controller.delay > T) {
     r.fail(at(r, controller, "delay"), "must be within [0, period] = [0, " + format_number(T) +
                                            "] s, got " + format_number(s.controller.delay));

@@ -340,6 +340,15 @@ TEST(ModelIoError, YamlSyntax) {
                          "YAML syntax error"));
 }
 
+TEST(ModelIoError, MagnitudesBeyondTheInputLimit) {
+  // finite, but the weight, the trim or M would overflow
+  EXPECT_TRUE(fails_with(edit("mass: 104.52", "mass: 1e308"), "vehicle.mass",
+                         "magnitude 1e308 beyond the limit of 1e+12 for input numbers"));
+  EXPECT_TRUE(fails_with(edit("gravity: [0.0, 0.0, 9.81]", "gravity: [0.0, 0.0, -1e13]"),
+                         "environment.gravity[2]", "beyond the limit"));
+  EXPECT_NO_THROW(parse_model(edit("mass: 104.52", "mass: 1e12").text, kSource));
+}
+
 TEST(ModelIoError, EmptyText) {
   EXPECT_TRUE(fails_with("", "", 0, "empty"));
   EXPECT_TRUE(fails_with("# only a comment\n", "", 0, "empty"));

@@ -180,7 +180,58 @@ TEST(StateIoError, NotANumber) {
 
 TEST(StateIoError, NonFinite) {
   EXPECT_TRUE(fails_with(edit("[0.1, -0.2, 0.3]", "[0.1, -0.2, 1e999]"), "", 2,
-                         "bad number: number overflow parsing '1e999'"));
+                         "bad number '1e999' (beyond the range of a double)"));
+}
+
+TEST(StateIoError, MagnitudesBeyondTheInputLimit) {
+  // finite, but products of such numbers overflow (M, the bias, drag)
+  EXPECT_TRUE(fails_with(edit("[0.01, 0.02, 0.03, 0.04, 0.05, 0.06]", "[1e308, 0, 0, 0, 0, 0]"),
+                         "base_velocity[0]", 6, "magnitude 1e+308 beyond the limit of 1e+12"));
+  Eigen::VectorXd u;
+  EXPECT_NO_THROW(
+      parse_state(edit("[0.1, -0.2, 0.3]", "[0.1, -0.2, 1e12]"), "ok", default_model(), &u));
+}
+
+TEST(StateIoError, LongInputsAreNotEchoed) {
+  // a 100 000-digit number and a 1 MB string: a message of a few lines' length
+  for (const std::string& bad : {std::string(100000, '1'), '"' + std::string(1 << 20, 'p') + '"'}) {
+    try {
+      Eigen::VectorXd u;
+      parse_state(edit("[0.1, -0.2, 0.3]", "[0.1, -0.2, " + bad + "]"), kSource, default_model(),
+                  &u);
+      ADD_FAILURE() << "no InputError";
+    } catch (const InputError& e) {
+      EXPECT_LT(std::string(e.what()).size(), 300u) << std::string(e.what()).substr(0, 300);
+    }
+  }
+}
+
+TEST(StateIo, InputFiles) {
+  const Model model = default_model();
+  // a bare array or {"u": [...]}
+  const Eigen::VectorXd u = parse_input("[1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]", "u.json", model);
+  EXPECT_EQ(u[11], 12.0);
+  EXPECT_EQ(parse_input(R"({"u": [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]})", "u.json", model), u);
+  // errors as in state files: the source, the key, no library text
+  for (const std::string& bad :
+       {std::string("[NaN]"), std::string("[1e999, 0]"), std::string("[[[["), std::string(""),
+        std::string("[1, 2]"), std::string(R"({"v": 1})")}) {
+    try {
+      parse_input(bad, "u.json", model);
+      ADD_FAILURE() << "no InputError for " << bad;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), "u.json") << bad;
+      EXPECT_EQ(std::string(e.what()).find("json.exception"), std::string::npos) << e.what();
+    }
+  }
+  // only regular files: a device is refused at once
+  try {
+    load_input("/dev/zero", model);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a character device, not a u file"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(StateIoError, NonUnitQuaternion) {

@@ -901,9 +901,10 @@ def build_cases():
     for s in (signal.SIGINT, signal.SIGTERM):
         add(Case("signal", s.name.lower(), ["run", "case1", "--quiet", "--out", "out", "--set", "duration=100000"],
                  prior="out", sig=s, sig_delay=1.0, timeout=30))
-    # a signal must stop the run whatever it is busy with (here a pose tracker sampled at 1e308 Hz)
-    add(Case("signal", "sigterm_busy_tracker", ["run", "case1", "--quiet", "--out", "out", "--set", "duration=2",
-                                                "--set", "sensors.tracker_rate_hz=1e308"],
+    # a signal must stop the run whatever it is busy with (here a pose tracker at the most samples
+    # per step a scenario may ask: 100 per 6.25 ms step)
+    add(Case("signal", "sigterm_busy_tracker", ["run", "case1", "--quiet", "--out", "out", "--set", "duration=100000",
+                                                "--set", "sensors.tracker_rate_hz=16000"],
              prior="out", sig=signal.SIGTERM, sig_delay=1.0, timeout=10))
 
     # ---------------------------------------------------------------- uvms plot

@@ -549,6 +549,21 @@ TEST(ScenarioError, RunsBeyondTheStepOrTickLimitAreRefusedBeforeTheyStart) {
   EXPECT_NO_THROW(load_scenario("case1", {"duration=500000"}));  // 8e7 steps, 1e7 ticks
 }
 
+TEST(ScenarioError, TrackerWorkPerStepAndInFlightIsBounded) {
+  // 1e9 Hz would take 6 million samples per 6.25 ms step: refused, with the limit for this step
+  EXPECT_TRUE(override_fails("sensors.tracker_rate_hz=1e9", "sensors.tracker_rate_hz",
+                             "must be <= 16000 Hz with the step 0.00625 s"));
+  EXPECT_NO_THROW(load_scenario("case1", {"sensors.tracker_rate_hz=16000"}));
+  EXPECT_TRUE(override_fails("sensors.tracker_latency=1e6", "sensors.tracker_latency",
+                             "tracker samples in flight"));
+}
+
+TEST(ScenarioError, MagnitudesBeyondTheInputLimit) {
+  EXPECT_TRUE(override_fails("sensors.position_noise=1e300", "sensors.position_noise",
+                             "magnitude 1e300 beyond the limit of 1e+12"));
+  EXPECT_NO_THROW(load_scenario("case1", {"sensors.position_noise=1e12"}));
+}
+
 TEST(ScenarioError, NameMustBeAPlainFileName) {
   // the name is the default output folder runs/<name>
   for (const char* bad : {"../../x", "a/b", ".hidden", "a b"}) {

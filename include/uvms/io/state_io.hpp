@@ -25,11 +25,22 @@ namespace uvms {
 /// ([ṙ_0; ω_0] in Σ_I, m/s and rad/s); optional `u` [6 + njoints] (base wrench in Σ_I and joint
 /// torques). If `u_out` is not null it receives `u`, or zeros when the file has none. `source`
 /// names the text in messages. Throws InputError naming source, key and line for syntax errors,
-/// missing, unknown or duplicate keys, wrong sizes, non-numbers and non-finite values.
+/// missing, unknown or duplicate keys, wrong sizes, non-numbers, non-finite values and numbers
+/// beyond 1e12 in magnitude.
 State parse_state(std::string_view json_text, const std::string& source, const Model& model,
                   Eigen::VectorXd* u_out = nullptr);
 
 /// Reads a state file (see parse_state()); throws InputError if the file cannot be read.
 State load_state(const std::string& path, const Model& model, Eigen::VectorXd* u_out = nullptr);
+
+/// Parses an input u for `model` from JSON text (`uvms dynamics --u`): an array of nv numbers, or
+/// an object whose one key `u` holds it. Numbers must be finite and at most 1e12 in magnitude
+/// (as in state files). Throws InputError naming `source`, the key and the line.
+Eigen::VectorXd parse_input(std::string_view json_text, const std::string& source,
+                            const Model& model);
+
+/// Reads a u file (see parse_input()); throws InputError if the file cannot be read (only
+/// regular files of at most 4 MiB are).
+Eigen::VectorXd load_input(const std::string& path, const Model& model);
 
 }  // namespace uvms

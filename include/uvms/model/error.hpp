@@ -9,7 +9,7 @@ namespace uvms {
 
 /// Bad input in a model, state or scenario file, or in a model built in code. The message names
 /// the file, the key (a dotted path such as `arms[0].joints[1].link.mass`) and, where known, the
-/// line: `FILE:LINE: KEY: what is wrong`. File names and keys longer than 200 bytes are shortened
+/// line: `FILE:LINE: KEY: what is wrong`. File names longer than 200 bytes and keys longer than 60 are shortened
 /// and control characters replaced, so that no input floods a message.
 class InputError : public std::runtime_error {
  public:

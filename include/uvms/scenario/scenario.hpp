@@ -35,6 +35,10 @@ struct Bands {
 inline constexpr double kMaxStepsPerRun = 1e8;
 /// The most controller ticks one run may log (duration / period).
 inline constexpr double kMaxTicksPerRun = 1e7;
+/// The most vehicle-tracker samples that may fall in one integration step (rate × step).
+inline constexpr double kMaxTrackerSamplesPerStep = 100.0;
+/// The most tracker samples that may wait out the tracker's latency at once (latency × rate).
+inline constexpr double kMaxTrackerSamplesInFlight = 1e6;
 
 struct Scenario {
   std::string name;         ///< the file's `name`, or the file name without extension
