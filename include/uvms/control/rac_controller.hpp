@@ -53,6 +53,10 @@ class RacController : public Controller {
   const Eigen::VectorXd& task_error() const { return e_x_; }                 ///< e_x(k)
   const Eigen::VectorXd& resolved_acceleration() const { return alpha_d_; }  ///< α_d(k)
   const Vec6& momentum_rate() const { return sdot_; }  ///< ṡ(k) used in f(k)
+  // read-only views of the last update's intermediates, for the tests of eq. 16 and 19
+  const Eigen::VectorXd& task() const { return x_; }                      ///< measured x(k)
+  const Eigen::MatrixXd& task_jacobian() const { return W_; }             ///< W(k), ntask × nv
+  const Eigen::VectorXd& desired_task_velocity() const { return nu_d_; }  ///< ν_d(k)
 
  private:
   void measure_task(const Measurement& m);
