@@ -19,6 +19,10 @@ Data::Data(const Model& model)
       D(Eigen::MatrixXd::Zero(6, model.njoints())),
       scratch_a(Eigen::VectorXd::Zero(model.nv())),
       scratch_b(Eigen::VectorXd::Zero(model.nv())) {
+  structure.nbodies = model.nbodies();
+  structure.njoints = model.njoints();
+  structure.narms = model.narms();
+  for (const Body& body : model.bodies) structure.parent.push_back(body.parent);
   // the vehicle's six coordinates are a chain at the root; a joint hangs from its parent link's
   // joint, or from the last vehicle coordinate
   std::vector<int> dof_parent(model.nv());

@@ -89,6 +89,12 @@ struct StripFlow {
 /// The constants of one body (Data's constructor calls it for every body).
 BodyConstants body_constants(const Body& body);
 
+/// The structure of the model a Data was built for, which Model::check compares.
+struct ModelStructure {
+  int nbodies = 0, njoints = 0, narms = 0;
+  std::vector<int> parent;  ///< bodies[i].parent, nbodies
+};
+
 /// Workspace for one Model.
 struct Data {
   explicit Data(const Model& model);
@@ -113,6 +119,7 @@ struct Data {
   Eigen::MatrixXd L;         ///< tree Cholesky factor of M = Lᵀ D L (L below, D on the diagonal)
 
   // structure derived from the model
+  ModelStructure structure;  ///< of the model Data(model) was given (Model::check)
   TreeSparsity tree;  ///< ancestors of each generalized coordinate (vehicle's six as a chain)
   /// How each joint turns: 0, 1, 2 about its joint frame's x, y, z (sign in axis_sign), 3 any.
   std::vector<int> axis_kind;
@@ -128,5 +135,19 @@ struct Data {
   // scratch for the integrator and finite differences
   Eigen::VectorXd scratch_a, scratch_b;
 };
+
+inline bool Model::check(const Data& data) const {
+  const ModelStructure& s = data.structure;
+  if (s.nbodies != nbodies() || s.njoints != njoints() || s.narms != narms()) return false;
+  for (int i = 0; i < s.nbodies; ++i) {
+    if (bodies[i].parent != s.parent[i]) return false;
+  }
+  // an axis along a joint-frame axis is turned by a shortcut: it must still be that axis
+  for (int j = 0; j < s.njoints; ++j) {
+    const int kind = data.axis_kind[j];
+    if (kind < 3 && joints[j].axis[kind] != data.axis_sign[j]) return false;
+  }
+  return true;
+}
 
 }  // namespace uvms
