@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include "../model/argument_checks.hpp"
 #include "uvms/control/rac_controller.hpp"
 #include "uvms/kinematics/kinematics.hpp"
 #include "uvms/math/rotation.hpp"
@@ -36,6 +37,8 @@ KinematicController::KinematicController(const Model& plant_model,
 }
 
 void KinematicController::inverse_kinematics(double t, Eigen::VectorXd& phi) {
+  detail::check_size("KinematicController::inverse_kinematics", "phi", phi.size(), "njoints",
+                     model_.njoints());
   // per arm: Δφ = Bᵀ (B Bᵀ + μ² E₃)⁻¹ e with B the position rows of eq. 3's B
   for (int step = 0; step < kMaxNewtonSteps; ++step) {
     state_.phi = phi;
@@ -56,6 +59,10 @@ void KinematicController::inverse_kinematics(double t, Eigen::VectorXd& phi) {
 }
 
 const ControlCommand& KinematicController::update(const Measurement& m, int /*k*/, double t) {
+  detail::check_size("KinematicController::update", "m.joint_angles", m.joint_angles.size(),
+                     "njoints", model_.njoints());
+  detail::check_size("KinematicController::update", "m.joint_velocities", m.joint_velocities.size(),
+                     "njoints", model_.njoints());
   const double T = settings_.period;
   const KinematicSettings& ks = settings_.kinematic;
   if (first_) phi_d_ = m.joint_angles;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "../model/argument_checks.hpp"
 #include "uvms/dynamics/inverse_dynamics.hpp"
 #include "uvms/hydrodynamics/external_forces.hpp"
 #include "uvms/kinematics/kinematics.hpp"
@@ -136,6 +137,10 @@ void RacController::solve_weighted() {
 }
 
 const ControlCommand& RacController::update(const Measurement& m, int /*k*/, double t) {
+  detail::check_size("RacController::update", "m.joint_angles", m.joint_angles.size(), "njoints",
+                     model_.njoints());
+  detail::check_size("RacController::update", "m.joint_velocities", m.joint_velocities.size(),
+                     "njoints", model_.njoints());
   const double T = settings_.period;
   const RacSettings& rac = settings_.rac;
   measure_task(m);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "../model/argument_checks.hpp"
 #include "uvms/simulation/thrusters.hpp"
 
 namespace uvms {
@@ -23,6 +24,11 @@ ThrusterAllocation::ThrusterAllocation(const Model& model, ActuatorSettings::Dea
 }
 
 void ThrusterAllocation::allocate(const Vec6& u0, const Mat3& R_I0, ControlCommand& cmd) const {
+  detail::check_size("ThrusterAllocation::allocate", "cmd.voltages", cmd.voltages.size(),
+                     "nthrusters", nthrusters());
+  detail::check_size("ThrusterAllocation::allocate", "cmd.thruster_saturated",
+                     static_cast<Eigen::Index>(cmd.thruster_saturated.size()), "nthrusters",
+                     nthrusters());
   // the wrench in Σ_0, split over the thrusters
   Vec6 w_body;
   w_body.head<3>().noalias() = R_I0.transpose() * u0.head<3>();
@@ -40,6 +46,8 @@ void ThrusterAllocation::allocate(const Vec6& u0, const Mat3& R_I0, ControlComma
 }
 
 Vec6 ThrusterAllocation::wrench(const Eigen::VectorXd& thrusts, const Mat3& R_I0) const {
+  detail::check_size("ThrusterAllocation::wrench", "thrusts", thrusts.size(), "nthrusters",
+                     nthrusters());
   const Vec6 w_body = B_ * thrusts;
   Vec6 w;
   w << R_I0 * w_body.head<3>(), R_I0 * w_body.tail<3>();

@@ -15,10 +15,10 @@
 #include "../kinematics/poses_and_velocities.hpp"
 #include "../math/dense_ldlt.hpp"
 #include "../math/lazy_cross.hpp"
+#include "../model/argument_checks.hpp"
 #include "spatial_inertia.hpp"
+#include "unchecked.hpp"
 #include "uvms/dynamics/forward_dynamics.hpp"
-#include "uvms/hydrodynamics/external_forces.hpp"
-#include "uvms/momentum/momentum.hpp"
 
 namespace uvms {
 namespace {
@@ -58,17 +58,8 @@ namespace {
   parent.p_A.noalias() += bd.p_A + bd.I_A * bd.c + (bd.u_A - bd.U.dot(bd.c)) * U_D;
 }
 
-}  // namespace
-
-const Eigen::VectorXd& forward_dynamics(const Model& model, Data& data, const State& state,
-                                        const Eigen::Ref<const Eigen::VectorXd>& u) {
-  detail::poses_and_velocities(model, data, state);
-  body_inertias(model, data);
-  external_forces(model, data);
-  return articulated_bodies(model, data, u);
-}
-
-const Eigen::VectorXd& articulated_bodies(const Model& model, Data& data,
+// the articulated-body passes, on the stages already in data
+const Eigen::VectorXd& articulated_passes(const Model& model, Data& data,
                                           const Eigen::Ref<const Eigen::VectorXd>& u) {
   assert(u.size() == model.nv());
   Eigen::VectorXd& zeta_dot = data.zeta_dot;
@@ -114,6 +105,30 @@ const Eigen::VectorXd& articulated_bodies(const Model& model, Data& data,
     zeta_dot[6 + j] = qdd;
   }
   return zeta_dot;
+}
+
+}  // namespace
+
+const Eigen::VectorXd& forward_dynamics(const Model& model, Data& data, const State& state,
+                                        const Eigen::Ref<const Eigen::VectorXd>& u) {
+  detail::check_data_and_state("forward_dynamics", model, data, state);
+  detail::check_size("forward_dynamics", "u", u.size(), "nv", model.nv());
+  return detail::forward_dynamics(model, data, state, u);
+}
+
+const Eigen::VectorXd& detail::forward_dynamics(const Model& model, Data& data, const State& state,
+                                                const Eigen::Ref<const Eigen::VectorXd>& u) {
+  poses_and_velocities(model, data, state);
+  body_inertias(model, data);
+  external_forces(model, data);
+  return articulated_passes(model, data, u);
+}
+
+const Eigen::VectorXd& articulated_bodies(const Model& model, Data& data,
+                                          const Eigen::Ref<const Eigen::VectorXd>& u) {
+  detail::check_data("articulated_bodies", model, data);
+  detail::check_size("articulated_bodies", "u", u.size(), "nv", model.nv());
+  return articulated_passes(model, data, u);
 }
 
 }  // namespace uvms

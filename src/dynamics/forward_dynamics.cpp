@@ -3,25 +3,23 @@
 
 #include <limits>
 
-#include "../kinematics/poses_and_velocities.hpp"
-#include "uvms/dynamics/inverse_dynamics.hpp"
-#include "uvms/dynamics/mass_matrix.hpp"
-#include "uvms/hydrodynamics/external_forces.hpp"
-#include "uvms/kinematics/kinematics.hpp"
+#include "../model/argument_checks.hpp"
+#include "unchecked.hpp"
 #include "uvms/math/tree_cholesky.hpp"
-#include "uvms/momentum/momentum.hpp"
 
 namespace uvms {
 
 const Eigen::VectorXd& forward_dynamics_crba(const Model& model, Data& data, const State& state,
                                              const Eigen::Ref<const Eigen::VectorXd>& u) {
+  detail::check_data_and_state("forward_dynamics_crba", model, data, state);
+  detail::check_size("forward_dynamics_crba", "u", u.size(), "nv", model.nv());
   detail::poses_and_velocities(model, data, state);
-  body_inertias(model, data);
-  external_forces(model, data);
+  detail::body_inertias(model, data);
+  detail::external_forces(model, data);
   // bias N ζ + f_D: inverse dynamics at zero acceleration
-  bias_pass(model, data);
+  detail::bias_pass(model, data);
   // M ζ̇ = u − bias
-  mass_matrix(model, data);
+  detail::mass_matrix(model, data);
   data.L = data.M;
   data.zeta_dot = u - data.bias;
   if (tree_ldlt_factor(data.tree, data.L)) {

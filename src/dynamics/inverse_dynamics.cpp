@@ -1,10 +1,9 @@
 // Inverse dynamics (eq. 13) by recursive Newton-Euler with the per-body Kirchhoff equations.
 #include "uvms/dynamics/inverse_dynamics.hpp"
 
-#include <cassert>
-
-#include "../kinematics/poses_and_velocities.hpp"
 #include "../math/lazy_cross.hpp"
+#include "../model/argument_checks.hpp"
+#include "unchecked.hpp"
 #include "uvms/hydrodynamics/external_forces.hpp"
 #include "uvms/kinematics/kinematics.hpp"
 #include "uvms/momentum/momentum.hpp"
@@ -99,20 +98,28 @@ void recursive_pass(const Model& model, Data& data,
 
 void rnea_pass(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& zeta_dot,
                bool include_external) {
-  assert(zeta_dot.size() == model.nv());
+  detail::check_data("rnea_pass", model, data);
+  detail::check_size("rnea_pass", "zeta_dot", zeta_dot.size(), "nv", model.nv());
   recursive_pass<false>(model, data, zeta_dot, include_external, data.tau);
 }
 
 void bias_pass(const Model& model, Data& data) {
+  detail::check_data("bias_pass", model, data);
+  detail::bias_pass(model, data);
+}
+
+void detail::bias_pass(const Model& model, Data& data) {
   recursive_pass<true>(model, data, data.bias, true, data.bias);
 }
 
 const Eigen::VectorXd& inverse_dynamics(const Model& model, Data& data, const State& state,
                                         const Eigen::Ref<const Eigen::VectorXd>& zeta_dot) {
+  detail::check_data_and_state("inverse_dynamics", model, data, state);
+  detail::check_size("inverse_dynamics", "zeta_dot", zeta_dot.size(), "nv", model.nv());
   detail::poses_and_velocities(model, data, state);
-  body_inertias(model, data);
-  external_forces(model, data);
-  rnea_pass(model, data, zeta_dot);
+  detail::body_inertias(model, data);
+  detail::external_forces(model, data);
+  recursive_pass<false>(model, data, zeta_dot, true, data.tau);
   return data.tau;
 }
 

@@ -1,7 +1,9 @@
 // Mass matrix by the composite-rigid-body algorithm, spatial inertias about the origin in Σ_I.
 #include "uvms/dynamics/mass_matrix.hpp"
 
+#include "../model/argument_checks.hpp"
 #include "spatial_inertia.hpp"
+#include "unchecked.hpp"
 #include "uvms/math/rotation.hpp"
 
 namespace uvms {
@@ -44,6 +46,11 @@ namespace {
 }  // namespace
 
 const Eigen::MatrixXd& mass_matrix(const Model& model, Data& data) {
+  detail::check_data("mass_matrix", model, data);
+  return detail::mass_matrix(model, data);
+}
+
+const Eigen::MatrixXd& detail::mass_matrix(const Model& model, Data& data) {
   // composite inertias: every inertia is about the same point, so subtrees just add; a joint's
   // column of M is ready once its subtree is summed
   for (int i = 0; i < model.nbodies(); ++i) {

@@ -4,7 +4,9 @@
 #include <cassert>
 
 #include "../math/lazy_cross.hpp"
+#include "../model/argument_checks.hpp"
 #include "drag_kernels.hpp"
+#include "unchecked.hpp"
 
 namespace uvms {
 namespace {
@@ -58,6 +60,11 @@ namespace {
 }  // namespace
 
 void external_forces(const Model& model, Data& data) {
+  detail::check_data("external_forces", model, data);
+  detail::external_forces(model, data);
+}
+
+void detail::external_forces(const Model& model, Data& data) {
   assert(data.constants.size() == model.bodies.size());
   // every link's flow first: the branch between the two integration rules then resolves at
   // once, instead of after a chain of square roots inside the integrals
@@ -73,12 +80,14 @@ void external_forces(const Model& model, Data& data) {
 }
 
 Vec6 resultant_external_wrench(const Model& model, const Data& data) {
+  detail::check_data("resultant_external_wrench", model, data);
   Vec6 w = Vec6::Zero();
   for (int i = 0; i < model.nbodies(); ++i) w += data.bodies[i].f_ext;
   return w;
 }
 
 double drag_power(const Model& model, const Data& data) {
+  detail::check_data("drag_power", model, data);
   // power of a wrench about the origin: f · (velocity of the point at the origin) + n · ω
   double P = 0.0;
   for (int i = 0; i < model.nbodies(); ++i) {

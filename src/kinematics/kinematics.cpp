@@ -6,6 +6,7 @@
 #include <cassert>
 
 #include "../math/lazy_cross.hpp"
+#include "../model/argument_checks.hpp"
 #include "poses_and_velocities.hpp"
 #include "uvms/math/rotation.hpp"
 #include "uvms/math/sincos.hpp"
@@ -92,8 +93,9 @@ void tips(const Model& model, Data& data) {
 }  // namespace
 
 void forward_kinematics(const Model& model, Data& data, const State& state) {
-  assert(data.bodies.size() == model.bodies.size());
-  assert(state.phi.size() == model.njoints());
+  detail::check_data("forward_kinematics", model, data);
+  detail::check_size("forward_kinematics", "state.phi", state.phi.size(), "njoints",
+                     model.njoints());
   base_pose(model.bodies[0], state, data.bodies[0]);
   joint_sines_cosines(model, data, state);
   // links, parents first
@@ -107,7 +109,8 @@ void forward_kinematics(const Model& model, Data& data, const State& state) {
 }
 
 void forward_velocities(const Model& model, Data& data, const State& state) {
-  assert(state.zeta.size() == model.nv());
+  detail::check_data("forward_velocities", model, data);
+  detail::check_size("forward_velocities", "state.zeta", state.zeta.size(), "nv", model.nv());
   base_velocity(state.zeta, data.bodies[0]);
   for (int j = 0; j < model.njoints(); ++j) {
     const int i = model.joints[j].body;
@@ -135,8 +138,11 @@ void detail::poses_and_velocities(const Model& model, Data& data, const State& s
 
 void arm_jacobians(const Model& model, const Data& data, int arm, Eigen::Ref<Mat6> A,
                    Eigen::Ref<Eigen::MatrixXd> B) {
+  detail::check_data("arm_jacobians", model, data);
+  detail::check_index("arm_jacobians", "arm", arm, "narms", model.narms());
   const Arm& a = model.arms[arm];
-  assert(B.rows() == 6 && B.cols() == a.njoints);
+  detail::check_size("arm_jacobians", "B", B.rows(), "rows", 6, "a twist", "rows");
+  detail::check_size("arm_jacobians", "B", B.cols(), "njoints", a.njoints, "the arm", "columns");
   const Vec3& p_e = data.tip_position[arm];
   A.setIdentity();
   A.topRightCorner<3, 3>() = -skew(p_e - data.bodies[0].p);

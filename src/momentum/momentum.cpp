@@ -3,6 +3,8 @@
 
 #include <cassert>
 
+#include "../model/argument_checks.hpp"
+#include "unchecked.hpp"
 #include "uvms/math/rotation.hpp"
 
 namespace uvms {
@@ -30,6 +32,11 @@ namespace {
 }  // namespace
 
 void body_inertias(const Model& model, Data& data) {
+  detail::check_data("body_inertias", model, data);
+  detail::body_inertias(model, data);
+}
+
+void detail::body_inertias(const Model& model, Data& data) {
   assert(data.constants.size() == model.bodies.size());
   for (int i = 0; i < model.nbodies(); ++i) {
     BodyData& bd = data.bodies[i];
@@ -38,6 +45,7 @@ void body_inertias(const Model& model, Data& data) {
 }
 
 void momentum_matrices(const Model& model, Data& data) {
+  detail::check_data("momentum_matrices", model, data);
   const BodyData& base = data.bodies[0];
   const Mat3 r0x = skew(base.r);
   Mat3 c11 = base.M_T, c12 = Mat3::Zero(), c21 = r0x * base.M_T, c22 = base.I_T;
@@ -71,6 +79,7 @@ void momentum_matrices(const Model& model, Data& data) {
 }
 
 const Vec6& momentum(const Model& model, Data& data) {
+  detail::check_data("momentum", model, data);
   Vec3 eta = Vec3::Zero(), mu = Vec3::Zero();
   for (int i = 0; i < model.nbodies(); ++i) {
     const BodyData& bd = data.bodies[i];
@@ -83,6 +92,7 @@ const Vec6& momentum(const Model& model, Data& data) {
 }
 
 double kinetic_energy(const Model& model, const Data& data) {
+  detail::check_data("kinetic_energy", model, data);
   double T = 0.0;
   for (int i = 0; i < model.nbodies(); ++i) {
     const BodyData& bd = data.bodies[i];

@@ -1,9 +1,8 @@
 // Fixed-step explicit Runge-Kutta on (r_0, quaternion, φ, ζ), design §3.
 #include "uvms/simulation/integrator.hpp"
 
-#include <cassert>
-
-#include "uvms/dynamics/forward_dynamics.hpp"
+#include "../dynamics/unchecked.hpp"
+#include "../model/argument_checks.hpp"
 
 namespace uvms {
 namespace {
@@ -75,6 +74,7 @@ RkWorkspace::RkWorkspace(const Model& model, int naux)
 
 void rk_step(Integrator method, const Model& model, Data& data, RkWorkspace& work, State& state,
              const Eigen::Ref<const Eigen::VectorXd>& u, double h) {
+  detail::check_size("rk_step", "u", u.size(), "nv", model.nv());
   HeldInput held(u);
   Eigen::VectorXd none;  // no auxiliary states (an empty vector allocates nothing)
   rk_step(method, model, data, work, state, none, held, h);
@@ -82,7 +82,9 @@ void rk_step(Integrator method, const Model& model, Data& data, RkWorkspace& wor
 
 void rk_step(Integrator method, const Model& model, Data& data, RkWorkspace& work, State& state,
              Eigen::VectorXd& aux, StageInputs& inputs, double h) {
-  assert(aux.size() == work.aux.size());
+  detail::check_data_and_state("rk_step", model, data, state);
+  detail::check_size("rk_step", "work.u[0]", work.u[0].size(), "nv", model.nv());
+  detail::check_size("rk_step", "aux", aux.size(), "naux", work.aux.size(), "the workspace");
   const Tableau& t = tableau(method);
   const int nj = model.njoints();
   const bool has_aux = aux.size() > 0;
@@ -109,7 +111,7 @@ void rk_step(Integrator method, const Model& model, Data& data, RkWorkspace& wor
     work.zeta[i] = s.zeta;
     work.q_dot[i] = quaternion_rate(q_stage, s.zeta.segment<3>(3));
     inputs.evaluate(t.c[i] * h, s, work.aux, work.u[i], work.aux_dot[i]);
-    work.zeta_dot[i] = forward_dynamics(model, data, s, work.u[i]);
+    work.zeta_dot[i] = detail::forward_dynamics(model, data, s, work.u[i]);
   }
   // y + h Σ b_i k_i
   Eigen::Vector4d q = state.q0.coeffs();

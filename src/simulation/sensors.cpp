@@ -8,6 +8,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "../model/argument_checks.hpp"
 #include "uvms/math/rotation.hpp"
 
 namespace uvms {
@@ -48,7 +49,9 @@ Sensors::Sensors(const Model& model, const SensorSettings& settings, std::uint64
 }
 
 void Sensors::sample(double t, const State& true_state) {
-  assert(true_state.phi.size() == measurement_.joint_angles.size());
+  const Eigen::Index nj = measurement_.joint_angles.size();
+  detail::check_size("Sensors::sample", "true_state.phi", true_state.phi.size(), "njoints", nj);
+  detail::check_size("Sensors::sample", "true_state.zeta", true_state.zeta.size(), "nv", 6 + nj);
   measurement_.t = t;
   measurement_.new_tracker_sample = false;
 

@@ -35,7 +35,9 @@ struct ControlCommand {
 class Controller {
  public:
   virtual ~Controller() = default;
-  /// Computes the command for sample k at time t from the measurement (no allocation).
+  /// Computes the command for sample k at time t from the measurement (no allocation). The
+  /// controllers that read the measurement (RAC, the kinematic one) throw std::invalid_argument
+  /// if its joint angles or rates have not njoints entries.
   virtual const ControlCommand& update(const Measurement& m, int k, double t) = 0;
 };
 

@@ -32,7 +32,8 @@ class KinematicController : public Controller {
   const ControlCommand& update(const Measurement& m, int k, double t) override;
 
   /// The joint angles that put every tip at its desired position at time t with the vehicle at
-  /// its desired pose (damped Newton from `phi`, which holds the start and the result).
+  /// its desired pose (damped Newton from `phi`, which holds the start and the result). Throws
+  /// std::invalid_argument if phi has not njoints entries.
   void inverse_kinematics(double t, Eigen::VectorXd& phi);
 
  private:

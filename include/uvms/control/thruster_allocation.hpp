@@ -21,10 +21,12 @@ class ThrusterAllocation {
   ThrusterAllocation(const Model& model, ActuatorSettings::DeadBand dead_band);
 
   /// Writes cmd.thrusts, cmd.voltages and cmd.thruster_saturated for the wrench u_0 = [f_0; τ_0]
-  /// in Σ_I (τ_0 about the vehicle CoM) at vehicle attitude R_I0. No allocation.
+  /// in Σ_I (τ_0 about the vehicle CoM) at vehicle attitude R_I0. No allocation. Throws
+  /// std::invalid_argument if cmd.voltages or cmd.thruster_saturated has not nthrusters entries.
   void allocate(const Vec6& u0, const Mat3& R_I0, ControlCommand& cmd) const;
 
-  /// The wrench [f_0; τ_0] in Σ_I that thrusts F produce at attitude R_I0.
+  /// The wrench [f_0; τ_0] in Σ_I that thrusts F produce at attitude R_I0. Throws
+  /// std::invalid_argument if thrusts has not nthrusters entries.
   Vec6 wrench(const Eigen::VectorXd& thrusts, const Mat3& R_I0) const;
 
   int nthrusters() const { return static_cast<int>(thrusters_.size()); }

@@ -10,6 +10,12 @@
 ///     that also want M or the bias.
 /// Both include added mass (in the bodies' spatial inertias) and drag, gravity and buoyancy
 /// (in the bias).
+///
+/// Every function here checks its arguments in every build type and throws
+/// std::invalid_argument if data does not fit the model (Model::check), state.phi has not
+/// njoints entries, state.zeta or u not nv; the message names the function, the argument, the
+/// size given and the size needed ("forward_dynamics: u has 11 entries, the model needs
+/// nv = 12"). The checks allocate nothing.
 
 #include <Eigen/Core>
 

@@ -5,6 +5,11 @@
 ///   F_i = M_T r̈_i + ω_i × (M_T ṙ_i) − M_T (ω_i × ṙ_i),
 ///   N_i = I_T ω̇_i + ω_i × (I_T ω_i) + ṙ_i × (M_T ṙ_i),
 /// minus drag, gravity and buoyancy. Base rows: u_0 = [f_0; τ_0], τ_0 about r_0, Σ_I.
+///
+/// Every function here checks its arguments in every build type and throws
+/// std::invalid_argument if data does not fit the model (Model::check), state.phi has not
+/// njoints entries, state.zeta or zeta_dot not nv; the message names the function, the argument,
+/// the size given and the size needed.
 
 #include <Eigen/Core>
 

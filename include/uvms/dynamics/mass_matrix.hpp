@@ -9,7 +9,8 @@
 namespace uvms {
 
 /// data.M (nv × nv, symmetric positive definite). Needs forward_kinematics and body_inertias;
-/// leaves the composite inertias in data.bodies[i].I_c.
+/// leaves the composite inertias in data.bodies[i].I_c. Throws std::invalid_argument, in every
+/// build type, if data does not fit the model (Model::check).
 const Eigen::MatrixXd& mass_matrix(const Model& model, Data& data);
 
 }  // namespace uvms

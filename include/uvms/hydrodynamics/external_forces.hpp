@@ -2,6 +2,9 @@
 /// \file
 /// The external forces of eq. 13's f_D on every body: drag (eq. 9-10), gravity and buoyancy
 /// (eq. 11-12), as wrenches about the inertial origin in Σ_I.
+///
+/// Every function here throws std::invalid_argument, in every build type, if data does not fit
+/// the model (Model::check); the message names the function and what differs.
 
 #include "uvms/model/data.hpp"
 #include "uvms/model/model.hpp"

@@ -13,6 +13,9 @@
 ///   c21 = Σ r̃_i M_T,i,                 c22 = Σ I_T,i − Σ_links r̃_i M_T,i (r̃_i − r̃_0),
 ///   d_1i = Σ_{j≥i} M_T,j k̃_i (r_j − p_i), d_2i = Σ_{j≥i} I_T,j k_i + r̃_j M_T,j k̃_i (r_j − p_i),
 /// where j ≥ i runs over link i and its outboard links.
+///
+/// Every function here throws std::invalid_argument, in every build type, if data does not fit
+/// the model (Model::check); the message names the function and what differs.
 
 #include "uvms/model/data.hpp"
 #include "uvms/model/model.hpp"

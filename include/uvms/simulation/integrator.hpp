@@ -59,13 +59,17 @@ struct RkWorkspace {
   Eigen::VectorXd aux_dot[kMaxStages];   ///< their rates at the stages
 };
 
-/// One step of length h of `method` with u held constant over the step.
+/// One step of length h of `method` with u held constant over the step. Throws
+/// std::invalid_argument, in every build type, if data does not fit the model (Model::check),
+/// state.phi has not njoints entries, state.zeta, u or the workspace's vectors not nv; the
+/// message names the argument, the size given and the size needed.
 void rk_step(Integrator method, const Model& model, Data& data, RkWorkspace& work, State& state,
              const Eigen::Ref<const Eigen::VectorXd>& u, double h);
 
 /// One step of length h of `method` with the input evaluated at every stage; `aux` (the
 /// auxiliary states, as many as the workspace was sized for) advances with the state.
-/// Afterwards work.u[0] holds the input at the start of the step.
+/// Afterwards work.u[0] holds the input at the start of the step. Throws as the other, and if
+/// aux has not as many entries as the workspace was sized for.
 void rk_step(Integrator method, const Model& model, Data& data, RkWorkspace& work, State& state,
              Eigen::VectorXd& aux, StageInputs& inputs, double h);
 

@@ -58,6 +58,8 @@ class Sensors {
   /// Called after every physics step with the time and the true state (the first call starts
   /// the tracker at t, normally 0). Takes every tracker sample due in (t_prev, t], shows those
   /// whose latency has passed, reads the encoders. Times must not decrease. Allocates nothing.
+  /// Throws std::invalid_argument if true_state.phi has not njoints entries or true_state.zeta
+  /// not nv.
   void sample(double t, const State& true_state);
 
   const Measurement& measurement() const { return measurement_; }

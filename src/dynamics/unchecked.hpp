@@ -1,0 +1,28 @@
+#pragma once
+/// \file
+/// The dynamics' stages without their argument checks, for the library's entry points that have
+/// checked their arguments once already (src/model/argument_checks.hpp): forward_dynamics_crba
+/// calls the bias and mass-matrix passes, rk_step forward dynamics at every stage.
+
+#include <Eigen/Core>
+
+#include "../hydrodynamics/unchecked.hpp"
+#include "../kinematics/poses_and_velocities.hpp"
+#include "../momentum/unchecked.hpp"
+#include "uvms/model/data.hpp"
+#include "uvms/model/model.hpp"
+#include "uvms/model/state.hpp"
+
+namespace uvms::detail {
+
+/// bias_pass (uvms/dynamics/inverse_dynamics.hpp), unchecked.
+void bias_pass(const Model& model, Data& data);
+
+/// mass_matrix (uvms/dynamics/mass_matrix.hpp), unchecked.
+const Eigen::MatrixXd& mass_matrix(const Model& model, Data& data);
+
+/// forward_dynamics (uvms/dynamics/forward_dynamics.hpp), unchecked.
+const Eigen::VectorXd& forward_dynamics(const Model& model, Data& data, const State& state,
+                                        const Eigen::Ref<const Eigen::VectorXd>& u);
+
+}  // namespace uvms::detail
