@@ -26,11 +26,6 @@ std::string difference(const Model& model, const Data& data) {
              std::to_string(s.parent[i]);
     }
   }
-  for (int j = 0; j < s.njoints; ++j) {
-    if (data.axis_kind[j] < 3 && model.joints[j].axis[data.axis_kind[j]] != data.axis_sign[j]) {
-      return "joint " + std::to_string(j) + "'s axis is no longer the one data was built with";
-    }
-  }
   return "the model's structure changed";
 }
 

@@ -204,23 +204,6 @@ TEST_F(ArgumentChecks, EveryAlgorithmRefusesDataBuiltBeforeTheTreeChanged) {
   }
 }
 
-TEST_F(ArgumentChecks, EveryAlgorithmRefusesDataBuiltBeforeAnAxisTurned) {
-  // Data turns the paper's joints by the shortcut for an axis along the joint frame's z
-  ASSERT_EQ(data.axis_kind[2], 2);
-  Model turned = model;
-  turned.joints[2].axis = Vec3(1.0, 0.0, 0.0);
-  ASSERT_FALSE(turned.check(data));
-  for (const Algorithm& a : algorithms()) {
-    const std::string what = invalid_argument_message([&] { a.call(turned, data, state, v); });
-    EXPECT_EQ(what, a.name + ": data does not fit the model: joint 2's axis is no longer the " +
-                        "one data was built with; build a new Data(model)")
-        << a.name;
-  }
-  // reversed is another axis too
-  turned.joints[2].axis = Vec3(0.0, 0.0, -1.0);
-  EXPECT_FALSE(turned.check(data));
-}
-
 TEST_F(ArgumentChecks, AlgorithmsRefuseAStateOfTheWrongSize) {
   State short_phi = state;
   short_phi.phi.resize(model.njoints() - 1);

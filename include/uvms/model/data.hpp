@@ -142,11 +142,6 @@ inline bool Model::check(const Data& data) const {
   for (int i = 0; i < s.nbodies; ++i) {
     if (bodies[i].parent != s.parent[i]) return false;
   }
-  // an axis along a joint-frame axis is turned by a shortcut: it must still be that axis
-  for (int j = 0; j < s.njoints; ++j) {
-    const int kind = data.axis_kind[j];
-    if (kind < 3 && joints[j].axis[kind] != data.axis_sign[j]) return false;
-  }
   return true;
 }
 

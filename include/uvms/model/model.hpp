@@ -127,19 +127,20 @@ struct Model {
   double total_volume() const;
 
   /// Whether `data` fits this model, as Pinocchio's model.check(data): it was built by
-  /// Data(model) from a model with the same numbers of bodies, joints and arms, the same tree
-  /// (every body's parent) and, for every joint whose axis Data found to lie along an axis of its
-  /// joint frame (data.axis_kind), that same axis. So a Data built for another model, or before
-  /// a body or joint was added to or removed from this one, its tree rearranged or an
-  /// axis-aligned joint axis turned, is refused. Every algorithm that takes a Data calls it and
-  /// throws std::invalid_argument if it fails.
+  /// Data(model) from a model with the same numbers of bodies, joints and arms and the same tree
+  /// (every body's parent). So a Data built for another model of other sizes or another tree, or
+  /// before a body or joint was added to or removed from this one or its tree rearranged, is
+  /// refused. Every algorithm that takes a Data calls it and throws std::invalid_argument if it
+  /// fails.
   ///
-  /// Not covered (comparing them would cost more than the algorithms that read them): the
-  /// bodies' masses, inertias, added mass, volumes, centres, drag geometry and the joints'
-  /// origins. Data caches constants of the inertias and the drag geometry (BodyConstants), so
-  /// build a new Data after editing those; the environment and effect switches are read at
-  /// every call and may change freely, and Data holds nothing of the thrusters. Defined in
-  /// uvms/model/data.hpp (inline: O(nbodies) compares, no allocation).
+  /// Not covered: the bodies' and joints' parameters (masses, inertias, added mass, volumes,
+  /// centres, drag geometry, joint origins and axes). Data caches constants of the inertias, the
+  /// drag geometry and the joint axes (BodyConstants, axis_kind), so build a new Data after
+  /// editing those; comparing them at every call would cost a sizeable part of the algorithms
+  /// that read them (the check is held under 2 % of forward dynamics: bench/README.md). The
+  /// environment and effect switches are read at every call and may change freely, and Data
+  /// holds nothing of the thrusters. Defined in uvms/model/data.hpp (inline: nbodies + 3 integer
+  /// compares, no allocation).
   bool check(const Data& data) const;
 };
 
