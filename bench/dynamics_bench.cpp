@@ -79,6 +79,22 @@ BENCHMARK(BM_ForwardDynamicsNoDrag);
 void BM_Rk4Step(benchmark::State& st) { uvms::bench::time_rk4_step(st, fixture(), 1e-3); }
 BENCHMARK(BM_Rk4Step);
 
+// the argument checks forward_dynamics makes on entry, alone: model.check(data) and the sizes of
+// state.phi, state.zeta and u (their cost against BM_ForwardDynamics: bench/README.md)
+void BM_ArgumentChecks(benchmark::State& st) {
+  Fixture& f = fixture();
+  size_t n = 0;
+  for (auto _ : st) {
+    const size_t k = n++ % kStates;
+    const uvms::State& s = f.states[k];
+    const bool fits = f.model.check(f.data) && s.phi.size() == f.model.njoints() &&
+                      s.zeta.size() == f.model.nv() && f.inputs[k].size() == f.model.nv();
+    benchmark::DoNotOptimize(fits);
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_ArgumentChecks);
+
 // the stages of forward dynamics, to show where its time goes: kinematics, body inertias,
 // external forces, then the articulated bodies
 void BM_StageKinematics(benchmark::State& st) {
