@@ -9,8 +9,8 @@ namespace uvms {
 
 /// Bad input in a model, state or scenario file, or in a model built in code. The message names
 /// the file, the key (a dotted path such as `arms[0].joints[1].link.mass`) and, where known, the
-/// line: `FILE:LINE: KEY: what is wrong`. File names longer than 200 bytes and keys longer than 60 are shortened
-/// and control characters replaced, so that no input floods a message.
+/// line: `FILE:LINE: KEY: what is wrong`. File names longer than 200 bytes and keys longer than 60
+/// are shortened and control characters replaced, so that no input floods a message.
 class InputError : public std::runtime_error {
  public:
   InputError(std::string file, int line, std::string key, const std::string& what);
