@@ -91,9 +91,10 @@ TEST_F(RunCommand, SigintAndSigtermStopTheRunCleanly) {
     const std::string command =
         "(" + shell_quote(UVMS_APP_PATH) + " run case1 --quiet --set duration=100000 --out " +
         shell_quote(out_.string()) + " > /dev/null 2> " + shell_quote((dir_ / "err.txt").string()) +
-        " & pid=$!; " + "while [ ! -s " + shell_quote(out_.string()) +
-        "/.log.csv.$pid.tmp ]; do sleep 0.05; done; sleep 0.3; kill -" + signal +
-        " $pid; wait $pid; echo $? > " + shell_quote((dir_ / "rc.txt").string()) + ")";
+        " & pid=$!; n=0; " + "while [ ! -s " + shell_quote(out_.string()) +
+        "/.log.csv.$pid.tmp ] && [ $n -lt 400 ]; do sleep 0.05; n=$((n + 1)); done; " +
+        "sleep 0.3; kill -" + signal + " $pid; wait $pid; echo $? > " +
+        shell_quote((dir_ / "rc.txt").string()) + ")";
     ASSERT_EQ(std::system(command.c_str()), 0);
     const int rc = std::stoi(read_file(dir_ / "rc.txt"));
     EXPECT_EQ(rc, 128 + (std::string(signal) == "INT" ? 2 : 15)) << signal;
