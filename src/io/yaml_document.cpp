@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 
+#include "../model/checks.hpp"
 #include "uvms/model/error.hpp"
 
 namespace uvms::detail {
@@ -43,15 +44,7 @@ void YamlNode::remove(std::string_view key) {
                 [&](const auto& kv) { return kv.first.is_scalar() && kv.first.text() == key; });
 }
 
-std::string brief(std::string_view text) {
-  constexpr std::size_t kMax = 40;
-  std::string out;
-  for (char c : text.substr(0, kMax)) {
-    out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? '?' : c;
-  }
-  if (text.size() > kMax) out += "... (" + std::to_string(text.size()) + " bytes)";
-  return out;
-}
+std::string brief(std::string_view text) { return shortened(text, 40); }
 
 namespace {
 

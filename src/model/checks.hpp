@@ -23,6 +23,10 @@ struct Problem {
 /// number instead).
 inline constexpr double kMaxInputMagnitude = 1e12;
 
+/// At most `max` bytes of an input's text for a message, control characters replaced by '?',
+/// then its size if it was longer (a message never echoes a file's contents).
+std::string shortened(std::string_view text, std::size_t max);
+
 /// Shortest round-trip-ish text of a number for messages (up to 10 significant digits).
 std::string format_number(double x);
 
