@@ -72,8 +72,9 @@ class StopSignals {
 void run(const RunOptions& opt) {
   const Scenario sc = load_scenario(opt.scenario, opt.overrides);
   RunFiles files(opt.out.empty() ? "runs/" + sc.name : opt.out);
-  const std::string& out = files.dir();
 
+  // warnings even with --quiet: they ask for a change to the input
+  for (const std::string& w : sc.warnings) std::cerr << "uvms run: warning: " << w << "\n";
   if (!opt.quiet) {
     std::cerr << "uvms run: " << sc.name << " (" << sc.source << "), controller "
               << ControllerSettings::kTypeNames[static_cast<int>(sc.controller.type)] << ", "

@@ -29,8 +29,7 @@ struct ControllerFixture {
     uvms::forward_kinematics(sc.model, data, x0);
     trajectory = std::make_unique<uvms::TipTrajectory>(data.tip_position, sc.trajectory);
     uvms::Plant plant(sc.model, sc.actuators, sc.sensors, x0, sc.current, sc.seed);
-    uvms::RacController rac(sc.model, sc.controller, *trajectory, sc.base_position, sc.base_rpy,
-                            sc.actuators.dead_band);
+    uvms::RacController rac(sc.model, sc.controller, *trajectory, sc.base_position, sc.base_rpy);
     const int steps = static_cast<int>(std::lround(sc.controller.period / sc.step));
     for (int k = 0; k < 40; ++k) {
       measurements.push_back(plant.sensors().measurement());
@@ -51,8 +50,7 @@ ControllerFixture& fixture() {
 void BM_RacControllerUpdate(benchmark::State& st) {
   ControllerFixture& f = fixture();
   const uvms::Scenario& sc = f.sc;
-  uvms::RacController rac(sc.model, sc.controller, *f.trajectory, sc.base_position, sc.base_rpy,
-                          sc.actuators.dead_band);
+  uvms::RacController rac(sc.model, sc.controller, *f.trajectory, sc.base_position, sc.base_rpy);
   int k = 0;
   for (auto _ : st) {
     const int tick = k++ % static_cast<int>(f.measurements.size());

@@ -11,15 +11,13 @@
 
 namespace uvms {
 namespace {
-constexpr int kMaxNewtonSteps = 20;
-constexpr double kTipTolerance = 1e-10;  // m
-constexpr double kDamping = 1e-3;        // m: damped least squares near singular arms
+constexpr double kDamping = 1e-3;  // m: damped least squares near singular arms
 }  // namespace
 
 KinematicController::KinematicController(const Model& plant_model,
                                          const ControllerSettings& settings,
                                          const TipTrajectory& trajectory, const Vec3& base_position,
-                                         const Vec3& base_rpy, ActuatorSettings::DeadBand dead_band)
+                                         const Vec3& base_rpy)
     : model_(controller_model(plant_model, settings)),
       data_(model_),
       state_(model_),
@@ -27,7 +25,7 @@ KinematicController::KinematicController(const Model& plant_model,
       trajectory_(trajectory),
       base_position_d_(base_position),
       R_d_(rpy_to_matrix(base_rpy)),
-      allocation_(model_, dead_band),
+      allocation_(model_, settings.dead_band),
       phi_d_(Eigen::VectorXd::Zero(model_.njoints())),
       phi_d_next_(Eigen::VectorXd::Zero(model_.njoints())),
       cmd_(model_.njoints(), allocation_.nthrusters()) {
@@ -36,11 +34,11 @@ KinematicController::KinematicController(const Model& plant_model,
   for (const Arm& arm : model_.arms) B_arm_.emplace_back(Eigen::MatrixXd::Zero(6, arm.njoints));
 }
 
-void KinematicController::inverse_kinematics(double t, Eigen::VectorXd& phi) {
+bool KinematicController::inverse_kinematics(double t, Eigen::VectorXd& phi) {
   detail::check_size("KinematicController::inverse_kinematics", "phi", phi.size(), "njoints",
                      model_.njoints());
   // per arm: Δφ = Bᵀ (B Bᵀ + μ² E₃)⁻¹ e with B the position rows of eq. 3's B
-  for (int step = 0; step < kMaxNewtonSteps; ++step) {
+  for (int step = 0; step < kIkMaxSteps; ++step) {
     state_.phi = phi;
     forward_kinematics(model_, data_, state_);
     double worst = 0.0;
@@ -54,8 +52,9 @@ void KinematicController::inverse_kinematics(double t, Eigen::VectorXd& phi) {
       const Mat3 G = Bp * Bp.transpose() + kDamping * kDamping * Mat3::Identity();
       phi.segment(arm.first_joint, arm.njoints).noalias() += Bp.transpose() * G.ldlt().solve(e);
     }
-    if (worst < kTipTolerance) break;
+    if (worst < kIkTolerance) return true;
   }
+  return false;
 }
 
 const ControlCommand& KinematicController::update(const Measurement& m, int /*k*/, double t) {
@@ -69,9 +68,10 @@ const ControlCommand& KinematicController::update(const Measurement& m, int /*k*
   first_ = false;
 
   // joint targets now and one period ahead, warm-started from the last solution
-  inverse_kinematics(t, phi_d_);
+  const bool now = inverse_kinematics(t, phi_d_);
   phi_d_next_ = phi_d_;
-  inverse_kinematics(t + T, phi_d_next_);
+  const bool next = inverse_kinematics(t + T, phi_d_next_);
+  cmd_.events.ik_unconverged = !now || !next;
   cmd_.joint = (phi_d_next_ - phi_d_) / T + ks.joint_gain * (phi_d_ - m.joint_angles);
 
   // PD station keeping in Σ_I: position error and the rotation vector of R_d R_0ᵀ

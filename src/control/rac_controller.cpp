@@ -27,7 +27,7 @@ Model controller_model(const Model& plant_model, const ControllerSettings& setti
 
 RacController::RacController(const Model& plant_model, const ControllerSettings& settings,
                              const TipTrajectory& trajectory, const Vec3& base_position,
-                             const Vec3& base_rpy, ActuatorSettings::DeadBand dead_band)
+                             const Vec3& base_rpy)
     : model_(controller_model(plant_model, settings)),
       data_(model_),
       state_(model_),
@@ -35,7 +35,7 @@ RacController::RacController(const Model& plant_model, const ControllerSettings&
       trajectory_(trajectory),
       base_position_d_(base_position),
       base_rpy_d_(base_rpy),
-      allocation_(model_, dead_band),
+      allocation_(model_, settings.dead_band),
       ntask_(6 + 6 * model_.narms()),
       nv_(model_.nv()),
       sr_inverse_(ntask_, nv_, settings.rac.sr_threshold, settings.rac.sr_damping),
@@ -95,6 +95,13 @@ void RacController::measure_task(const Measurement& m) {
   }
 }
 
+// x within ±limit, noting in this tick's events whether it had to be clamped
+void RacController::clamp_limit(double& x, double limit) {
+  const double clamped = std::clamp(x, -limit, limit);
+  cmd_.events.base_limited = cmd_.events.base_limited || clamped != x;
+  x = clamped;
+}
+
 // x_d(t): the vehicle keeps station, the tips follow their paths, the tip attitudes (weight 0 by
 // default) keep their initial values
 void RacController::desired_task(double t, Eigen::VectorXd& x_d) const {
@@ -133,6 +140,8 @@ void RacController::solve_weighted() {
   rhs_.array() *= w.array();
   sr_inverse_.solve(Ww_, rhs_, alpha_d_);
   cmd_.cond_W = sr_inverse_.condition();
+  cmd_.events.sr_damped = sr_inverse_.damped();
+  cmd_.events.sr_svd = sr_inverse_.used_svd();
   alpha_d_ /= settings_.period;
 }
 
@@ -170,12 +179,13 @@ const ControlCommand& RacController::update(const Measurement& m, int /*k*/, dou
   }
   desired_velocity(x_d_, x_d_prev_, e_x_prev_, nu_d_);
   desired_velocity(x_d_next_, x_d_, e_x_, nu_d_next_);
+  cmd_.events.base_limited = false;
   if (rac.clamp_base) {
     for (int i = 0; i < 3; ++i) {
-      nu_d_[i] = std::clamp(nu_d_[i], -rac.max_base_speed, rac.max_base_speed);
-      nu_d_next_[i] = std::clamp(nu_d_next_[i], -rac.max_base_speed, rac.max_base_speed);
-      nu_d_[3 + i] = std::clamp(nu_d_[3 + i], -rac.max_base_rate, rac.max_base_rate);
-      nu_d_next_[3 + i] = std::clamp(nu_d_next_[3 + i], -rac.max_base_rate, rac.max_base_rate);
+      clamp_limit(nu_d_[i], rac.max_base_speed);
+      clamp_limit(nu_d_next_[i], rac.max_base_speed);
+      clamp_limit(nu_d_[3 + i], rac.max_base_rate);
+      clamp_limit(nu_d_next_[3 + i], rac.max_base_rate);
     }
   }
 
@@ -205,9 +215,8 @@ const ControlCommand& RacController::update(const Measurement& m, int /*k*/, dou
   solve_weighted();
   if (rac.clamp_base) {
     for (int i = 0; i < 3; ++i) {
-      alpha_d_[i] = std::clamp(alpha_d_[i], -rac.max_base_accel, rac.max_base_accel);
-      alpha_d_[3 + i] =
-          std::clamp(alpha_d_[3 + i], -rac.max_base_angular_accel, rac.max_base_angular_accel);
+      clamp_limit(alpha_d_[i], rac.max_base_accel);
+      clamp_limit(alpha_d_[3 + i], rac.max_base_angular_accel);
     }
   }
 

@@ -7,11 +7,12 @@
 #include <string>
 
 #include "../model/argument_checks.hpp"
+#include "uvms/control/inverse_thrust.hpp"
 #include "uvms/simulation/thrusters.hpp"
 
 namespace uvms {
 
-ThrusterAllocation::ThrusterAllocation(const Model& model, ActuatorSettings::DeadBand dead_band)
+ThrusterAllocation::ThrusterAllocation(const Model& model, ControllerSettings::DeadBand dead_band)
     : thrusters_(model.thrusters), B_(thruster_matrix(model)), dead_band_(dead_band) {
   // no thrusters, no wrench on the vehicle: a controller cannot keep its station (and the
   // decomposition of a 6 × 0 matrix is not defined)

@@ -73,7 +73,19 @@ std::string join_list(const std::vector<std::string>& items) {
   return list;
 }
 
+bool Reader::overridden(const std::string& key) const {
+  if (!overrides_) return false;
+  for (const auto& entry : *overrides_) {
+    if (is_at_or_below(key, entry.first)) return true;
+  }
+  return false;
+}
+
 void Reader::fail(int line, const std::string& key, const std::string& what) const {
+  throw error(line, key, what);
+}
+
+InputError Reader::error(int line, const std::string& key, const std::string& what) const {
   // a value from an override: name the override, not the file
   if (overrides_) {
     const std::string* from = nullptr;
@@ -84,9 +96,9 @@ void Reader::fail(int line, const std::string& key, const std::string& what) con
         longest = path.size();
       }
     }
-    if (from) throw InputError("--set", 0, key, what + " (from --set " + brief(*from) + ")");
+    if (from) return InputError("--set", 0, key, what + " (from --set " + brief(*from) + ")");
   }
-  throw InputError(source_, line, key, what);
+  return InputError(source_, line, key, what);
 }
 
 void Reader::require_keys(const Field& f, std::initializer_list<const char*> allowed) const {

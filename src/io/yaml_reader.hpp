@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "uvms/math/types.hpp"
+#include "uvms/model/error.hpp"
 #include "yaml_document.hpp"
 
 namespace uvms::detail {
@@ -72,7 +73,15 @@ class Reader {
     overrides_ = overrides;
   }
 
+  /// Whether the value at dotted path `key` came from an override (set_overrides()).
+  bool overridden(const std::string& key) const;
+
   [[noreturn]] void fail(int line, const std::string& key, const std::string& what) const;
+  /// The error fail() throws, built but not thrown (its what() also serves as a warning's text).
+  InputError error(int line, const std::string& key, const std::string& what) const;
+  InputError error(const Field& f, const std::string& what) const {
+    return error(f.line, f.path, what);
+  }
   [[noreturn]] void fail(const Field& f, const std::string& what) const {
     fail(f.line, f.path, what);
   }

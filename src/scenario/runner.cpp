@@ -35,10 +35,9 @@ std::unique_ptr<Controller> controller_for(const Scenario& sc, const TipTrajecto
   const ControllerSettings& c = sc.controller;
   if (c.type == ControllerSettings::Type::kKinematic) {
     return std::make_unique<KinematicController>(sc.model, c, trajectory, sc.base_position,
-                                                 sc.base_rpy, sc.actuators.dead_band);
+                                                 sc.base_rpy);
   }
-  return std::make_unique<RacController>(sc.model, c, trajectory, sc.base_position, sc.base_rpy,
-                                         sc.actuators.dead_band);
+  return std::make_unique<RacController>(sc.model, c, trajectory, sc.base_position, sc.base_rpy);
 }
 
 // one log row: time, thrust acting, true vehicle pose and error, true joint angles, joint
@@ -103,6 +102,14 @@ void stop_run(RunStatus& status, RunStatus::Outcome outcome, double t, std::stri
   status.message = std::move(message);
 }
 
+// a tick's controller events into the run's counts
+void count_events(const ControlEvents& e, RunStatus& status) {
+  status.sr_damped_ticks += e.sr_damped;
+  status.sr_svd_ticks += e.sr_svd;
+  status.base_limited_ticks += e.base_limited;
+  status.ik_unconverged_ticks += e.ik_unconverged;
+}
+
 void apply(Plant& plant, const ControlCommand& cmd) {
   plant.thrusters().set_voltages(cmd.voltages);
   if (cmd.joint_torque) {
@@ -164,6 +171,7 @@ RunLog run_scenario(const Scenario& sc, Controller& controller, const ProgressFn
         break;
       }
       for (char f : cmd.thruster_saturated) status.thruster_saturated_ticks += f != 0;
+      count_events(cmd.events, status);
       if (delay_steps == 0) {
         apply(plant, cmd);
       } else {

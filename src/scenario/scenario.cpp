@@ -66,13 +66,16 @@ const std::map<std::string, std::vector<std::string>>& schema() {
       {"trajectory", {"time_law", "start", "duration", "displacement"}},
       {"trajectory.displacement", {"*"}},
       {"controller",
-       {"type", "period", "delay", "added_mass_scale", "drag_scale", "rac", "kinematic"}},
+       {"type", "period", "delay", "added_mass_scale", "drag_scale", "dead_band", "rac",
+        "kinematic"}},
       {"controller.rac",
        {"gamma", "lambda", "task_weights", "sdot_estimator", "momentum_filter_hz", "wdot_term",
         "sr_threshold", "sr_damping", "clamp_base", "base_limits", "joint_mode", "start_trimmed"}},
       {"controller.rac.base_limits",
        {"speed", "rate", "rate_deg", "accel", "angular_accel", "angular_accel_deg"}},
       {"controller.kinematic", {"kp", "kd", "joint_gain"}},
+      // actuators.dead_band: the deprecated name of controller.dead_band
+      // (read_deprecated_dead_band)
       {"actuators",
        {"thruster_time_constant", "dead_band", "servo_bandwidth_hz", "servo_integral_hz"}},
       {"sensors",
@@ -405,6 +408,9 @@ void read_controller(const Reader& r, const Field& root, const Model& model,
   read_optional(r, f, "delay", c.delay, Sign::kNonNegative);
   read_optional(r, f, "added_mass_scale", c.added_mass_scale, Sign::kPositive);
   read_optional(r, f, "drag_scale", c.drag_scale, Sign::kPositive);
+  if (auto d = r.find(f, "dead_band")) {
+    c.dead_band = r.read_enum<ControllerSettings::DeadBand>(*d, ControllerSettings::kDeadBandNames);
+  }
   read_rac(r, f, model, c.rac);
 
   const Field k = optional_map(r, f, "kinematic");
@@ -413,12 +419,32 @@ void read_controller(const Reader& r, const Field& root, const Model& model,
   read_optional(r, k, "joint_gain", c.kinematic.joint_gain, Sign::kNonNegative);
 }
 
+// actuators.dead_band, the key's name before it moved to the controller (the rounding is the
+// controller's inverse of the thrust curve, not the plant's): read with a warning. Given with
+// controller.dead_band, the one from --set wins; both in the file, or both from --set, is an error
+void read_deprecated_dead_band(const Reader& r, const Field& root, Scenario& s) {
+  const std::optional<Field> old = r.find(optional_map(r, root, "actuators"), "dead_band");
+  if (!old) return;
+  const std::optional<Field> now = r.find(optional_map(r, root, "controller"), "dead_band");
+  const bool old_overridden = r.overridden(old->path);
+  if (now && r.overridden(now->path) == old_overridden) {
+    r.fail(*old, std::string("is the deprecated name of controller.dead_band, which ") +
+                     (old_overridden ? "--set gives"
+                                     : "the file gives on line " + std::to_string(now->line)) +
+                     " too; give only controller.dead_band");
+  }
+  const auto mode =
+      r.read_enum<ControllerSettings::DeadBand>(*old, ControllerSettings::kDeadBandNames);
+  if (!now || old_overridden) s.controller.dead_band = mode;
+  s.warnings.push_back(r.error(*old,
+                               "deprecated: the dead-band rounding is the controller's; "
+                               "write it as controller.dead_band")
+                           .what());
+}
+
 void read_actuators(const Reader& r, const Field& root, ActuatorSettings& a) {
   const Field f = optional_map(r, root, "actuators");
   read_optional(r, f, "thruster_time_constant", a.thruster_time_constant, Sign::kNonNegative);
-  if (auto c = r.find(f, "dead_band")) {
-    a.dead_band = r.read_enum<ActuatorSettings::DeadBand>(*c, ActuatorSettings::kDeadBandNames);
-  }
   read_optional(r, f, "servo_bandwidth_hz", a.servo_bandwidth_hz, Sign::kPositive);
   read_optional(r, f, "servo_integral_hz", a.servo_integral_hz, Sign::kNonNegative);
 }
@@ -591,6 +617,7 @@ Scenario read_scenario(const Reader& r, const Field& root, const std::string& so
   s.model.environment.current = s.current;
   read_controller(r, root, s.model, s.controller);
   read_actuators(r, root, s.actuators);
+  read_deprecated_dead_band(r, root, s);
   read_sensors(r, root, s.sensors);
   read_bands(r, root, s.bands);
 
@@ -700,6 +727,7 @@ std::string scenario_to_json(const Scenario& s, const std::vector<std::string>& 
         {"delay", s.controller.delay},
         {"added_mass_scale", s.controller.added_mass_scale},
         {"drag_scale", s.controller.drag_scale},
+        {"dead_band", name_of(s.controller.dead_band, ControllerSettings::kDeadBandNames)},
         {"rac",
          {{"gamma", to_json_list(rac.gamma)},
           {"lambda", to_json_list(rac.lambda)},
@@ -723,7 +751,6 @@ std::string scenario_to_json(const Scenario& s, const std::vector<std::string>& 
           {"joint_gain", kin.joint_gain}}}}},
       {"actuators",
        {{"thruster_time_constant", s.actuators.thruster_time_constant},
-        {"dead_band", name_of(s.actuators.dead_band, ActuatorSettings::kDeadBandNames)},
         {"servo_bandwidth_hz", s.actuators.servo_bandwidth_hz},
         {"servo_integral_hz", s.actuators.servo_integral_hz}}},
       {"sensors",

@@ -12,6 +12,7 @@
 #include "test_models.hpp"
 #include "test_util.hpp"
 #include "uvms/control/command_replay.hpp"
+#include "uvms/control/inverse_thrust.hpp"
 #include "uvms/control/kinematic_controller.hpp"
 #include "uvms/control/rac_controller.hpp"
 #include "uvms/control/sr_inverse.hpp"
@@ -114,7 +115,7 @@ TEST_P(NoAllocation, PlantStepAllocatesNothing) {
     // what a controller tick does to the actuators, then the step
     for (Eigen::Index i = 0; i < voltages.size(); ++i) {
       const double demand = 0.05 * (k % 40) - 0.5 + static_cast<double>(i);
-      voltages[i] = thrust_to_voltage(curve, demand, ActuatorSettings::DeadBand::kNearest);
+      voltages[i] = thrust_to_voltage(curve, demand, ControllerSettings::DeadBand::kNearest);
     }
     plant.thrusters().set_voltages(voltages);
     if (k < 150) {
@@ -187,10 +188,10 @@ TEST(NoAllocation, ControllerUpdateAllocatesNothing) {
     std::unique_ptr<Controller> controller;
     if (variant == 3) {
       controller = std::make_unique<KinematicController>(sc.model, c, trajectory, sc.base_position,
-                                                         sc.base_rpy, sc.actuators.dead_band);
+                                                         sc.base_rpy);
     } else {
-      controller = std::make_unique<RacController>(sc.model, c, trajectory, sc.base_position,
-                                                   sc.base_rpy, sc.actuators.dead_band);
+      controller =
+          std::make_unique<RacController>(sc.model, c, trajectory, sc.base_position, sc.base_rpy);
     }
     controller->update(plant.sensors().measurement(), 0, 0.0);
     const long before = g_allocations.load();

@@ -125,5 +125,21 @@ TEST_F(RunCommand, ACompletedRunReplacesThePreviousOne) {
   EXPECT_EQ(listing(), "log.csv summary.json ");
 }
 
+TEST_F(RunCommand, ADeprecatedKeyRunsWithAWarningEvenWhenQuiet) {
+  const test::RunResult r = run("case1 --set duration=0.5 --set actuators.dead_band=zero");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("uvms run: warning: --set: actuators.dead_band: deprecated"),
+            std::string::npos)
+      << r.err;
+  const json s = json::parse(read_file(out_ / "summary.json"));
+  EXPECT_EQ(s["settings"]["controller"]["dead_band"], "zero");
+  // the file's own key gives no warning
+  const test::RunResult clean = run("case1 --set duration=0.5 --set controller.dead_band=zero");
+  ASSERT_EQ(clean.exit_code, 0) << clean.err;
+  EXPECT_EQ(clean.err.find("warning"), std::string::npos) << clean.err;
+  EXPECT_EQ(read_file(out_ / "summary.json").find("\"dead_band\": \"zero\""),
+            read_file(out_ / "summary.json").find("\"dead_band\""));
+}
+
 }  // namespace
 }  // namespace uvms

@@ -116,8 +116,7 @@ inline TipTrajectory regular_tip_paths(const Model& model, const State& station,
   Data data(model);
   for (int attempt = 0; attempt < 100; ++attempt) {
     const TipTrajectory paths = tip_paths(model, station, angle, rng, timing);
-    KinematicController ik(model, ControllerSettings{}, paths, station.r0, rpy,
-                           ActuatorSettings::DeadBand::kNearest);
+    KinematicController ik(model, ControllerSettings{}, paths, station.r0, rpy);
     State s = station;
     bool regular = true;
     for (int k = 0; regular && k * T <= t_end; ++k) {

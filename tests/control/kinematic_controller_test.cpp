@@ -22,8 +22,6 @@
 namespace uvms {
 namespace {
 
-using DeadBand = ActuatorSettings::DeadBand;
-
 class KinematicOnModel : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(KinematicOnModel, ZeroErrorCommandIsTheFeedForward) {
@@ -40,9 +38,9 @@ TEST_P(KinematicOnModel, ZeroErrorCommandIsTheFeedForward) {
   const double t_end = timing.start + timing.duration + 0.3;
   const TipTrajectory paths =
       test::regular_tip_paths(model, station, 0.2, rng, timing, T, t_end + T);
-  KinematicController controller(model, settings, paths, station.r0, rpy_d, DeadBand::kNearest);
+  KinematicController controller(model, settings, paths, station.r0, rpy_d);
   // a twin whose inverse kinematics follows the same warm-started sequence: the joint targets
-  KinematicController twin(model, settings, paths, station.r0, rpy_d, DeadBand::kNearest);
+  KinematicController twin(model, settings, paths, station.r0, rpy_d);
   Data data(model);
   Eigen::VectorXd phi_d = station.phi;
   double largest = 0.0;
@@ -53,6 +51,7 @@ TEST_P(KinematicOnModel, ZeroErrorCommandIsTheFeedForward) {
     s.phi = phi_d;
     const ControlCommand& cmd = controller.update(test::measurement_of(s), k, t);
     EXPECT_LT(cmd.base_wrench.norm(), 1e-9) << "t = " << t;
+    EXPECT_FALSE(cmd.events.ik_unconverged) << "t = " << t;
     // one period of the command puts every tip on its path at t + T
     s.phi += T * cmd.joint;
     forward_kinematics(model, data, s);
@@ -79,9 +78,9 @@ TEST_P(KinematicOnModel, JointGainActsOnTheErrorTowardTheTarget) {
   const Vec3 rpy_d = matrix_to_rpy(station.q0.toRotationMatrix());
   const TipTrajectory paths = test::tip_paths(model, station, 0.2, rng, timing);
   // two controllers with the same history, the second one measuring the joints off by δ at k
-  KinematicController exact(model, settings, paths, station.r0, rpy_d, DeadBand::kNearest);
-  KinematicController off(model, settings, paths, station.r0, rpy_d, DeadBand::kNearest);
-  KinematicController twin(model, settings, paths, station.r0, rpy_d, DeadBand::kNearest);
+  KinematicController exact(model, settings, paths, station.r0, rpy_d);
+  KinematicController off(model, settings, paths, station.r0, rpy_d);
+  KinematicController twin(model, settings, paths, station.r0, rpy_d);
   Eigen::VectorXd phi_d = station.phi;
   for (int k = 0; k < 12; ++k) {
     const double t = k * T;
@@ -98,6 +97,31 @@ TEST_P(KinematicOnModel, JointGainActsOnTheErrorTowardTheTarget) {
     EXPECT_LT((feedback + settings.kinematic.joint_gain * delta).norm(), 1e-9) << "t = " << t;
     EXPECT_LT(feedback.dot(delta), 0.0) << "t = " << t;
   }
+}
+
+TEST_P(KinematicOnModel, EventsSayWhenATargetIsOutOfReach) {
+  const Model model = test::load_test_model(GetParam());
+  std::mt19937 rng(44);
+  ControllerSettings settings;
+  settings.type = ControllerSettings::Type::kKinematic;
+  const State station = test::station_state(model, rng);
+  const Vec3 rpy_d = matrix_to_rpy(station.q0.toRotationMatrix());
+  Data data(model);
+  forward_kinematics(model, data, station);
+  // every tip held still until t = 1, then sent 100 m away, beyond any arm's reach, by t = 2
+  TrajectorySettings timing;
+  timing.start = 1.0;
+  timing.duration = 1.0;
+  timing.displacement.assign(model.narms(), Vec3(100.0, 0.0, 0.0));
+  const TipTrajectory far(data.tip_position, timing);
+  KinematicController controller(model, settings, far, station.r0, rpy_d);
+  // at t = 0 the tips are on their paths; at t = 3 no joint angles put them there
+  EXPECT_FALSE(controller.update(test::measurement_of(station), 0, 0.0).events.ik_unconverged);
+  EXPECT_TRUE(controller.update(test::measurement_of(station), 60, 3.0).events.ik_unconverged);
+  Eigen::VectorXd phi = station.phi;
+  EXPECT_TRUE(controller.inverse_kinematics(0.0, phi));
+  EXPECT_FALSE(controller.inverse_kinematics(3.0, phi));
+  EXPECT_TRUE(phi.allFinite());
 }
 
 INSTANTIATE_TEST_SUITE_P(AllModels, KinematicOnModel,
@@ -122,8 +146,7 @@ TEST(KinematicController, StationKeeperPushesBackTowardTheSetPoint) {
   for (int n = 0; n < 20; ++n) {
     const Vec3 r_d = test::random_vec3(rng, 1.0);
     const Mat3 R_d = test::station_state(model, rng).q0.toRotationMatrix();
-    KinematicController controller(model, settings, paths, r_d, matrix_to_rpy(R_d),
-                                   DeadBand::kNearest);
+    KinematicController controller(model, settings, paths, r_d, matrix_to_rpy(R_d));
     // displaced by e and turned by θ₀ (Σ_I, up to 3 rad) away from the station, at rest
     const Vec3 e = test::random_vec3(rng, 0.1);
     Vec3 theta0 = test::random_vec3(rng, 1.0);

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <Eigen/SVD>
 #include <cmath>
 #include <random>
 
@@ -30,8 +31,6 @@
 namespace uvms {
 namespace {
 
-using DeadBand = ActuatorSettings::DeadBand;
-
 class RacOnModel : public ::testing::TestWithParam<std::string> {};
 
 // s = [η; μ] about the inertial origin, by summing every body (not by eq. 8's C and D)
@@ -47,7 +46,7 @@ TEST_P(RacOnModel, TaskJacobianMatchesFiniteDifferencesOfTheTaskMap) {
   std::mt19937 rng(31);
   const ControllerSettings settings = test::rac_settings(plant);
   const TipTrajectory paths = test::tip_paths(plant, State(plant), 0.1, rng, TrajectorySettings{});
-  RacController rac(plant, settings, paths, Vec3::Zero(), Vec3::Zero(), DeadBand::kNearest);
+  RacController rac(plant, settings, paths, Vec3::Zero(), Vec3::Zero());
   const Model& model = rac.model();
   Data data(model);
   const int nv = model.nv(), nblocks = 1 + model.narms();
@@ -127,8 +126,8 @@ TEST_P(RacOnModel, DesiredVelocityWithZeroErrorIsTheTrajectorysRate) {
   const Vec3 rpy_d = matrix_to_rpy(station.q0.toRotationMatrix());
   const double t_end = timing.start + timing.duration + 0.5;
   const TipTrajectory paths = test::regular_tip_paths(plant, station, 0.2, rng, timing, T, t_end);
-  RacController rac(plant, settings, paths, station.r0, rpy_d, DeadBand::kNearest);
-  KinematicController ik(plant, settings, paths, station.r0, rpy_d, DeadBand::kNearest);
+  RacController rac(plant, settings, paths, station.r0, rpy_d);
+  KinematicController ik(plant, settings, paths, station.r0, rpy_d);
   const int narms = plant.narms();
   // |p⃛_d| ≤ 60 |Δp| / duration³ for the quintic
   double bound = 0.0;
@@ -178,7 +177,7 @@ TEST(RacController, PoseErrorFeedsBackTowardTheTarget) {
   State station(plant);
   station.phi = plant.reference_angles;
   const TipTrajectory paths = test::tip_paths(plant, station, 0.1, rng, timing);
-  RacController rac(plant, settings, paths, Vec3::Zero(), Vec3::Zero(), DeadBand::kNearest);
+  RacController rac(plant, settings, paths, Vec3::Zero(), Vec3::Zero());
   // k = 0 at the station; k = 1 displaced (the error that k = 2 feeds back), k = 2 anywhere
   rac.update(test::measurement_of(station), 0, 0.0);
   State off = station;
@@ -239,7 +238,7 @@ TEST_P(RacOnModel, ModelMomentumRateIsTheResultantWrench) {
   const TipTrajectory paths = test::tip_paths(plant, State(plant), 0.1, rng, TrajectorySettings{});
   const double T = settings.period;
   for (int n = 0; n < 6; ++n) {
-    RacController rac(plant, settings, paths, Vec3::Zero(), Vec3::Zero(), DeadBand::kNearest);
+    RacController rac(plant, settings, paths, Vec3::Zero(), Vec3::Zero());
     // the controller's model is the plant here: the truth ṡ is its own dynamics
     const Model& model = rac.model();
     Data data(model);
@@ -273,7 +272,89 @@ TEST_P(RacOnModel, ModelMomentumRateIsTheResultantWrench) {
   }
 }
 
+// the singular values of diag(w) W, descending (min(m, n) of them)
+Eigen::VectorXd weighted_singular_values(const RacController& rac, const ControllerSettings& s) {
+  const Eigen::MatrixXd Ww = s.rac.task_weights.asDiagonal() * rac.task_jacobian();
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(Ww).singularValues();
+}
+
+TEST_P(RacOnModel, EventsSayWhenTheInverseWasDampedOrNeededTheSvd) {
+  const Model plant = test::load_test_model(GetParam());
+  std::mt19937 rng(35);
+  const ControllerSettings base = test::rac_settings(plant);
+  const TipTrajectory paths = test::tip_paths(plant, State(plant), 0.1, rng, TrajectorySettings{});
+  for (int n = 0; n < 8; ++n) {
+    const State s = test::random_state(plant, rng);
+    RacController probe(plant, base, paths, Vec3::Zero(), Vec3::Zero());
+    probe.update(test::measurement_of(s), 0, 0.0);
+    const Eigen::VectorXd sigma = weighted_singular_values(probe, base);
+    const double s_min = sigma[sigma.size() - 1], s_max = sigma[0];
+    ASSERT_GT(s_min, 0.0) << "sample " << n;
+    // the damping starts below the threshold ε: just above σ_min it is on, just below it is off
+    for (const double eps : {1.01 * s_min, 0.99 * s_min}) {
+      ControllerSettings settings = base;
+      settings.rac.sr_threshold = eps;
+      RacController rac(plant, settings, paths, Vec3::Zero(), Vec3::Zero());
+      const ControlCommand& cmd = rac.update(test::measurement_of(s), 0, 0.0);
+      EXPECT_EQ(cmd.events.sr_damped, eps > s_min) << "sample " << n << ", ε/σ_min " << eps / s_min;
+      EXPECT_NEAR(cmd.cond_W, s_max / s_min, 1e-6 * s_max / s_min) << "sample " << n;
+      // the normal equations serve a well-conditioned W; the SVD a W whose WᵀW is not
+      const double lam2 = eps > s_min ? base.rac.sr_damping * base.rac.sr_damping *
+                                            (1.0 - (s_min / eps) * (s_min / eps))
+                                      : 0.0;
+      const double gram_condition = s_max * s_max / (s_min * s_min + lam2);
+      if (gram_condition < 0.5e8) EXPECT_FALSE(cmd.events.sr_svd) << "sample " << n;
+      if (gram_condition > 2e8) EXPECT_TRUE(cmd.events.sr_svd) << "sample " << n;
+      EXPECT_FALSE(cmd.events.base_limited);
+      EXPECT_FALSE(cmd.events.ik_unconverged);
+    }
+  }
+  // weights on the vehicle's rows alone leave the joint rates free: diag(w) W has rank 6 < nv,
+  // so σ_min = 0, the inverse is damped and WᵀW, singular, needs the SVD
+  ControllerSettings vehicle_only = base;
+  vehicle_only.rac.task_weights.tail(vehicle_only.rac.task_weights.size() - 6).setZero();
+  RacController rac(plant, vehicle_only, paths, Vec3::Zero(), Vec3::Zero());
+  const ControlCommand& cmd =
+      rac.update(test::measurement_of(test::random_state(plant, rng)), 0, 0.0);
+  ASSERT_GT(plant.njoints(), 0);
+  EXPECT_TRUE(cmd.events.sr_damped);
+  EXPECT_TRUE(cmd.events.sr_svd);
+  EXPECT_TRUE(rac.resolved_acceleration().allFinite());
+}
+
 INSTANTIATE_TEST_SUITE_P(AllModels, RacOnModel, ::testing::ValuesIn(test::test_model_names()));
+
+TEST(RacController, EventsSayWhenTheBaseLimitsClamped) {
+  const Model plant = test::load_test_model("paper_uvms");
+  std::mt19937 rng(36);
+  TrajectorySettings timing;
+  timing.start = 10.0;  // the tips hold still
+  State station(plant);
+  station.phi = plant.reference_angles;
+  const TipTrajectory paths = test::tip_paths(plant, station, 0.1, rng, timing);
+  State off = station;
+  off.r0 += Vec3(0.1, 0.0, 0.0);  // 0.1 m off: ν_d(k + 1) = Γ e_x(k) / T = −0.1 m/s from k = 1
+  struct Case {
+    bool clamp;
+    double max_speed;
+    bool limited;
+  };
+  for (const Case c : {Case{true, 0.01, true}, Case{true, 10.0, false}, Case{false, 0.01, false}}) {
+    ControllerSettings settings = test::rac_settings(plant);
+    settings.rac.clamp_base = c.clamp;
+    settings.rac.max_base_speed = c.max_speed;
+    settings.rac.max_base_accel = 1e3;  // only the speed limit can act
+    settings.rac.max_base_angular_accel = 1e3;
+    RacController rac(plant, settings, paths, Vec3::Zero(), Vec3::Zero());
+    EXPECT_FALSE(rac.update(test::measurement_of(station), 0, 0.0).events.base_limited);
+    const double T = settings.period;
+    EXPECT_EQ(rac.update(test::measurement_of(off), 1, T).events.base_limited, c.limited)
+        << c.clamp << " " << c.max_speed;
+    EXPECT_EQ(rac.update(test::measurement_of(off), 2, 2 * T).events.base_limited, c.limited);
+    const double expected = c.limited ? -c.max_speed : -settings.rac.gamma[0] * 0.1 / T;
+    EXPECT_NEAR(rac.desired_task_velocity()[0], expected, 1e-12);
+  }
+}
 
 }  // namespace
 }  // namespace uvms

@@ -31,7 +31,7 @@ namespace {
 TEST(ThrusterAllocation, AWrenchWithinRangeComesBackFromItsThrusts) {
   const Scenario sc = load_scenario("case1");
   ASSERT_EQ(sc.model.thrusters.size(), 6u);
-  const ThrusterAllocation allocation(sc.model, sc.actuators.dead_band);
+  const ThrusterAllocation allocation(sc.model, sc.controller.dead_band);
   ControlCommand cmd(sc.model.njoints(), allocation.nthrusters());
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -47,7 +47,7 @@ TEST(ThrusterAllocation, AWrenchWithinRangeComesBackFromItsThrusts) {
   }
 }
 
-using DeadBand = ActuatorSettings::DeadBand;
+using DeadBand = ControllerSettings::DeadBand;
 constexpr DeadBand kModes[] = {DeadBand::kNearest, DeadBand::kZero, DeadBand::kEdge};
 
 // the thrusts the curves give for the allocated voltages
@@ -225,7 +225,7 @@ Scenario without_thrusters() {
 TEST(ThrusterAllocation, AModelWithoutThrustersIsRefused) {
   const Scenario sc = without_thrusters();
   try {
-    const ThrusterAllocation allocation(sc.model, sc.actuators.dead_band);
+    const ThrusterAllocation allocation(sc.model, sc.controller.dead_band);
     FAIL() << "no exception for a model without thrusters";
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
@@ -243,12 +243,11 @@ TEST(ThrusterAllocation, BothControllersRefuseAModelWithoutThrusters) {
   state.q0 = Eigen::Quaterniond(rpy_to_matrix(sc.base_rpy));
   forward_kinematics(sc.model, data, state);
   const TipTrajectory trajectory(data.tip_position, sc.trajectory);
-  EXPECT_THROW(RacController(sc.model, sc.controller, trajectory, sc.base_position, sc.base_rpy,
-                             sc.actuators.dead_band),
+  EXPECT_THROW(RacController(sc.model, sc.controller, trajectory, sc.base_position, sc.base_rpy),
                std::invalid_argument);
-  EXPECT_THROW(KinematicController(sc.model, sc.controller, trajectory, sc.base_position,
-                                   sc.base_rpy, sc.actuators.dead_band),
-               std::invalid_argument);
+  EXPECT_THROW(
+      KinematicController(sc.model, sc.controller, trajectory, sc.base_position, sc.base_rpy),
+      std::invalid_argument);
 }
 
 }  // namespace

@@ -283,7 +283,7 @@ TEST_F(ArgumentChecks, SensorsRefuseAStateOfTheWrongSize) {
 }
 
 TEST_F(ArgumentChecks, ThrusterAllocationRefusesCommandsOfTheWrongSize) {
-  const ThrusterAllocation allocation(model, ActuatorSettings::DeadBand::kNearest);
+  const ThrusterAllocation allocation(model, ControllerSettings::DeadBand::kNearest);
   const int nt = allocation.nthrusters();
   ControlCommand cmd(model.njoints(), nt);
   EXPECT_NO_THROW(allocation.allocate(Vec6::Zero(), Mat3::Identity(), cmd));
@@ -310,10 +310,8 @@ TEST(ArgumentChecksControllers, UpdateRefusesAMeasurementOfTheWrongSize) {
   x0.phi = sc.joint_angles;
   forward_kinematics(sc.model, data, x0);
   const TipTrajectory trajectory(data.tip_position, sc.trajectory);
-  RacController rac(sc.model, sc.controller, trajectory, sc.base_position, sc.base_rpy,
-                    sc.actuators.dead_band);
-  KinematicController kinematic(sc.model, sc.controller, trajectory, sc.base_position, sc.base_rpy,
-                                sc.actuators.dead_band);
+  RacController rac(sc.model, sc.controller, trajectory, sc.base_position, sc.base_rpy);
+  KinematicController kinematic(sc.model, sc.controller, trajectory, sc.base_position, sc.base_rpy);
   Measurement good;
   good.base_position = sc.base_position;
   good.base_rpy = sc.base_rpy;

@@ -64,6 +64,30 @@ TEST(RunnerStatus, ADivergingButFiniteRunCompletesWithItsBandsFailed) {
   EXPECT_FALSE(log.summarize(sc.bands).passed());
 }
 
+TEST(RunnerStatus, CountsTheControllersEvents) {
+  // the base limits tight enough to act on case 1's start: ticks clamped, reported in summary.json
+  const Scenario limited = load_scenario("case1", {"duration=2", "controller.rac.clamp_base=true",
+                                                   "controller.rac.base_limits.accel=1e-6"});
+  const RunLog a = run_scenario(limited);
+  EXPECT_GT(a.status().base_limited_ticks, 0);
+  EXPECT_LE(a.status().base_limited_ticks, a.rows());
+  EXPECT_EQ(a.status().ik_unconverged_ticks, 0);
+  EXPECT_NE(a.summarize(limited.bands)
+                .json()
+                .find("\"base_limited_ticks\": " + std::to_string(a.status().base_limited_ticks)),
+            std::string::npos);
+  // the kinematic baseline sent beyond its arms' reach (which the loader would refuse): every
+  // tick once the paths leave it
+  Scenario far = load_scenario("case1", {"duration=2", "controller.type=kinematic",
+                                         "trajectory.start=0.5", "trajectory.duration=0.5"});
+  far.trajectory.displacement.assign(far.model.narms(), Vec3(100.0, 0.0, 0.0));
+  const RunStatus& st = run_scenario(far).status();
+  EXPECT_GT(st.ik_unconverged_ticks, 20);  // at least t = 1 to 2
+  EXPECT_LT(st.ik_unconverged_ticks, 40);  // not t < 0.5, where the tips hold still
+  EXPECT_EQ(st.base_limited_ticks, 0);
+  EXPECT_EQ(st.sr_damped_ticks, 0);
+}
+
 TEST(RunnerStatus, StopsWhenAsked) {
   const Scenario sc = load_scenario("case1");
   std::atomic<bool> stop{false};

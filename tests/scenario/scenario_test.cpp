@@ -203,7 +203,9 @@ TEST(Scenario, OptionalKeysTakeCase1sValues) {
   EXPECT_EQ(d.sensors.tracker_rate_hz, c.sensors.tracker_rate_hz);
   EXPECT_EQ(d.sensors.velocity_filter_hz, c.sensors.velocity_filter_hz);
   EXPECT_EQ(d.actuators.servo_bandwidth_hz, c.actuators.servo_bandwidth_hz);
-  EXPECT_EQ(d.actuators.dead_band, c.actuators.dead_band);
+  EXPECT_EQ(d.controller.dead_band, c.controller.dead_band);
+  EXPECT_TRUE(d.warnings.empty());
+  EXPECT_TRUE(c.warnings.empty());
   // bands are the paper's results for its two cases: a new scenario states none
   EXPECT_LT(d.bands.base_position, 0.0);
   EXPECT_LT(d.bands.tip_position_late, 0.0);
@@ -268,6 +270,41 @@ TEST(Scenario, SettingsAsJson) {
   EXPECT_NEAR(j["controller"]["rac"]["base_limits"]["rate"].get<double>(), std::numbers::pi / 18,
               1e-15);
   EXPECT_EQ(j["seed"], 1);
+}
+
+TEST(Scenario, DeprecatedActuatorsDeadBandIsReadWithAWarning) {
+  using DeadBand = ControllerSettings::DeadBand;
+  // a file written before the key moved: actuators.dead_band, read as controller.dead_band
+  const std::string old_file = kMinimal + "actuators:\n  dead_band: zero\n";
+  const Scenario s = parse_scenario(old_file, kSource);
+  EXPECT_EQ(s.controller.dead_band, DeadBand::kZero);
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_EQ(s.warnings[0].rfind("bad.yaml:" + std::to_string(line_of(old_file, "dead_band")) +
+                                    ": actuators.dead_band: deprecated",
+                                0),
+            0u)
+      << s.warnings[0];
+  EXPECT_NE(s.warnings[0].find("controller.dead_band"), std::string::npos);
+  // the same from --set, and either key from --set wins over the other in the file
+  const Scenario set_old = parse_scenario(kMinimal, kSource, {"actuators.dead_band=edge"});
+  EXPECT_EQ(set_old.controller.dead_band, DeadBand::kEdge);
+  ASSERT_EQ(set_old.warnings.size(), 1u);
+  EXPECT_EQ(set_old.warnings[0].rfind("--set: actuators.dead_band: deprecated", 0), 0u);
+  EXPECT_EQ(parse_scenario(old_file, kSource, {"controller.dead_band=edge"}).controller.dead_band,
+            DeadBand::kEdge);
+  EXPECT_EQ(load_scenario("case1", {"actuators.dead_band=zero"}).controller.dead_band,
+            DeadBand::kZero);
+  // both in the file, or both from --set: which one is meant is not clear
+  const std::string both = old_file + "controller:\n  dead_band: edge\n";
+  EXPECT_TRUE(fails_with(both, "actuators.dead_band", line_of(both, "dead_band"),
+                         "deprecated name of controller.dead_band, which the file gives on line " +
+                             std::to_string(line_of(both, "dead_band", 2))));
+  EXPECT_TRUE(fails_with(kMinimal, "actuators.dead_band", 0, "which --set gives too",
+                         {"actuators.dead_band=zero", "controller.dead_band=edge"}, "--set"));
+  // and the settings record it where it now lives
+  const nlohmann::json j = nlohmann::json::parse(scenario_to_json(s));
+  EXPECT_EQ(j["controller"]["dead_band"], "zero");
+  EXPECT_FALSE(j["actuators"].contains("dead_band"));
 }
 
 // ---- overrides ----------------------------------------------------------------------------
@@ -437,7 +474,7 @@ TEST(ScenarioError, WrongTypes) {
                          "expected true or false"));
   EXPECT_TRUE(fails_with(edit("time_law: quintic", "time_law: cubic"), "trajectory.time_law",
                          "expected quintic or linear, got 'cubic'"));
-  EXPECT_TRUE(fails_with(edit("dead_band: nearest", "dead_band: round"), "actuators.dead_band",
+  EXPECT_TRUE(fails_with(edit("dead_band: nearest", "dead_band: round"), "controller.dead_band",
                          "expected nearest, zero or edge"));
   EXPECT_TRUE(
       fails_with(edit("integrator: rk4", "integrator: rk5"), "integrator", "expected rk4 or rk6"));

@@ -32,6 +32,7 @@ controller:
   delay: 0.0                 # computation delay, s (0 ≤ delay ≤ period)
   added_mass_scale: 1.0      # the controller model's added mass / the plant's
   drag_scale: 1.0            # the controller model's drag coefficients / the plant's
+  dead_band: nearest         # a thrust inside the dead band's jump: nearest | zero | edge
   rac:
     # task layout: vehicle [x y z roll pitch yaw], then per arm [x y z roll pitch yaw]
     gamma:  [0.025, 0.03, 0.025, 0.06, 0.055, 0.05, 0.06, 0.06, 0.06, 0, 0, 0, 0.06, 0.06, 0.06, 0, 0, 0]
@@ -55,7 +56,6 @@ controller:
 
 actuators:
   thruster_time_constant: 0.0   # s; 0 = thrust follows the voltage at once
-  dead_band: nearest            # nearest | zero | edge
   servo_bandwidth_hz: 10.0
   servo_integral_hz: 2.0
 

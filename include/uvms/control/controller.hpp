@@ -12,6 +12,15 @@
 
 namespace uvms {
 
+/// The numerical events of one controller tick, which the runner counts into RunStatus (a
+/// controller that has none of them leaves them false).
+struct ControlEvents {
+  bool sr_damped = false;  ///< RAC: W⁺ was damped (σ_min < ε, SrInverse)
+  bool sr_svd = false;     ///< RAC: W⁺ needed the SVD (WᵀW too ill-conditioned or indefinite)
+  bool base_limited = false;    ///< RAC: base_limits clamped the vehicle's ν_d or α_d
+  bool ik_unconverged = false;  ///< kinematic: a tip missed its target after the Newton steps
+};
+
 /// One controller tick's output.
 struct ControlCommand {
   Eigen::VectorXd joint;            ///< joint servo commands: rates (rad/s) or torques (N m)
@@ -20,7 +29,8 @@ struct ControlCommand {
   Eigen::VectorXd thrusts;          ///< the thrusts allocated, after clamping to each range, N
   Vec6 base_wrench = Vec6::Zero();  ///< demanded u_0 = [f_0; τ_0] (Σ_I, τ_0 about r_0), N, N m
   std::vector<char> thruster_saturated;  ///< per thruster: the allocation hit its range
-  double cond_W = 0.0;  ///< condition number of the (weighted) W solved this tick (RAC only)
+  double cond_W = 0.0;   ///< condition number of the (weighted) W solved this tick (RAC only)
+  ControlEvents events;  ///< this tick's numerical events
 
   ControlCommand() = default;
   /// Zero commands sized for `njoints` joints and `nthrusters` thrusters.

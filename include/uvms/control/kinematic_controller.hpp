@@ -17,7 +17,6 @@
 #include "uvms/model/data.hpp"
 #include "uvms/model/model.hpp"
 #include "uvms/model/state.hpp"
-#include "uvms/simulation/settings.hpp"
 
 namespace uvms {
 
@@ -27,14 +26,19 @@ class KinematicController : public Controller {
   /// std::invalid_argument for a model without thrusters.
   KinematicController(const Model& plant_model, const ControllerSettings& settings,
                       const TipTrajectory& trajectory, const Vec3& base_position,
-                      const Vec3& base_rpy, ActuatorSettings::DeadBand dead_band);
+                      const Vec3& base_rpy);
 
   const ControlCommand& update(const Measurement& m, int k, double t) override;
 
   /// The joint angles that put every tip at its desired position at time t with the vehicle at
-  /// its desired pose (damped Newton from `phi`, which holds the start and the result). Throws
+  /// its desired pose (damped Newton from `phi`, which holds the start and the result). Returns
+  /// whether every tip came within kIkTolerance of its target in kIkMaxSteps Newton steps (an
+  /// unreachable target leaves phi at the damped least-squares approach to it). Throws
   /// std::invalid_argument if phi has not njoints entries.
-  void inverse_kinematics(double t, Eigen::VectorXd& phi);
+  bool inverse_kinematics(double t, Eigen::VectorXd& phi);
+
+  static constexpr int kIkMaxSteps = 20;
+  static constexpr double kIkTolerance = 1e-10;  ///< m
 
  private:
   Model model_;

@@ -29,7 +29,6 @@
 #include "uvms/model/data.hpp"
 #include "uvms/model/model.hpp"
 #include "uvms/model/state.hpp"
-#include "uvms/simulation/settings.hpp"
 
 namespace uvms {
 
@@ -43,8 +42,7 @@ class RacController : public Controller {
   /// (base_position, base_rpy). The controller keeps its own model (controller_model()). Throws
   /// std::invalid_argument for a model without thrusters: u_0 has nothing to act through.
   RacController(const Model& plant_model, const ControllerSettings& settings,
-                const TipTrajectory& trajectory, const Vec3& base_position, const Vec3& base_rpy,
-                ActuatorSettings::DeadBand dead_band);
+                const TipTrajectory& trajectory, const Vec3& base_position, const Vec3& base_rpy);
 
   const ControlCommand& update(const Measurement& m, int k, double t) override;
 
@@ -64,6 +62,7 @@ class RacController : public Controller {
   void desired_velocity(const Eigen::VectorXd& x_d_now, const Eigen::VectorXd& x_d_before,
                         const Eigen::VectorXd& e_x_before, Eigen::VectorXd& nu_d) const;
   void solve_weighted();  // α_d from rhs_ (weighted in place)
+  void clamp_limit(double& x, double limit);
 
   Model model_;
   Data data_;

@@ -68,8 +68,13 @@ struct KinematicSettings {
 /// The controller and its own model (design §0: it may differ from the plant's).
 struct ControllerSettings {
   enum class Type { kRac, kKinematic };
+  /// How the inverse thrust curve rounds a demand inside the dead band's jump (design §2,
+  /// uvms/control/inverse_thrust.hpp).
+  enum class DeadBand { kNearest, kZero, kEdge };
   static constexpr std::array<const char*, 2> kTypeNames = {"rac", "kinematic"};
+  static constexpr std::array<const char*, 3> kDeadBandNames = {"nearest", "zero", "edge"};
   Type type = Type::kRac;
+  DeadBand dead_band = DeadBand::kNearest;
   double period = 0.05;  ///< T, s
   double delay = 0.0;    ///< computation delay d: a command from the sample at kT acts from kT + d
   double added_mass_scale = 1.0;  ///< controller model's added mass and inertia / the plant's

@@ -38,6 +38,8 @@ class SrInverse {
   double condition() const { return condition_; }
   /// λ² of the last solve.
   double damping() const { return lambda2_; }
+  /// Whether the last solve was damped (λ² > 0: σ_min below the threshold).
+  bool damped() const { return lambda2_ > 0.0; }
   /// Whether the last solve used the SVD.
   bool used_svd() const { return used_svd_; }
 

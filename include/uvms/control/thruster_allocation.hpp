@@ -2,14 +2,14 @@
 /// \file
 /// From a vehicle wrench to thruster voltages (design §4): the body-frame wrench is split over the
 /// thrusters by the (pseudo)inverse of the thruster matrix, each thrust is clamped to its
-/// asymmetric range, then turned into a voltage by the inverse thrust curve.
+/// asymmetric range, then turned into a voltage by the inverse thrust curve (inverse_thrust.hpp)
+/// with the controller's dead-band rounding.
 
 #include <Eigen/Core>
 
 #include "uvms/control/controller.hpp"
 #include "uvms/control/settings.hpp"
 #include "uvms/model/model.hpp"
-#include "uvms/simulation/settings.hpp"
 
 namespace uvms {
 
@@ -18,7 +18,7 @@ class ThrusterAllocation {
   /// Precomputes the pseudo-inverse of the thruster matrix (minimum-norm thrusts; exact inverse
   /// for six independent thrusters as on the paper's robot). Throws std::invalid_argument if the
   /// model has no thrusters (scenarios refuse such a model with an InputError first).
-  ThrusterAllocation(const Model& model, ActuatorSettings::DeadBand dead_band);
+  ThrusterAllocation(const Model& model, ControllerSettings::DeadBand dead_band);
 
   /// Writes cmd.thrusts, cmd.voltages and cmd.thruster_saturated for the wrench u_0 = [f_0; τ_0]
   /// in Σ_I (τ_0 about the vehicle CoM) at vehicle attitude R_I0. No allocation. Throws
@@ -35,7 +35,7 @@ class ThrusterAllocation {
   std::vector<Thruster> thrusters_;
   Eigen::Matrix<double, 6, Eigen::Dynamic> B_;       // unit-thrust wrenches in Σ_0
   Eigen::Matrix<double, Eigen::Dynamic, 6> B_pinv_;  // its pseudo-inverse
-  ActuatorSettings::DeadBand dead_band_;
+  ControllerSettings::DeadBand dead_band_;
 };
 
 }  // namespace uvms

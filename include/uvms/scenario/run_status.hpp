@@ -30,6 +30,11 @@ struct RunStatus {
   long refined_steps = 0;             ///< steps redone in substeps at a servo clamp switch
   long servo_clamped_steps = 0;       ///< steps × joints in which a servo torque was clamped
   long thruster_saturated_ticks = 0;  ///< ticks × thrusters whose allocation left the range
+  // the controller's (ControlEvents), in ticks
+  long sr_damped_ticks = 0;       ///< RAC: W⁺ damped, near a singular W
+  long sr_svd_ticks = 0;          ///< RAC: W⁺ by the SVD, WᵀW too ill-conditioned to factor
+  long base_limited_ticks = 0;    ///< RAC: the vehicle's ν_d or α_d clamped to base_limits
+  long ik_unconverged_ticks = 0;  ///< kinematic: the inverse kinematics missed a tip's target
 
   bool completed() const { return outcome == Outcome::kCompleted; }
 };

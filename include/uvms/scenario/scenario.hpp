@@ -66,6 +66,9 @@ struct Scenario {
   Vec3 current = Vec3::Zero();
   std::uint64_t seed = 1;
   Bands bands;
+  /// What the loader accepted but would rather not have (a deprecated key, for one), each as
+  /// `FILE:LINE: KEY: what to change`; `uvms run` prints them. Empty for a clean file.
+  std::vector<std::string> warnings;
 };
 
 /// Parses a scenario from YAML text (`source` names it in messages), applying `overrides`

@@ -9,14 +9,9 @@ namespace uvms {
 
 /// Plant-side actuators (design §5).
 struct ActuatorSettings {
-  enum class DeadBand { kNearest, kZero, kEdge };
-  /// The names in scenario files and summary.json, in the enum's order.
-  static constexpr std::array<const char*, 3> kDeadBandNames = {"nearest", "zero", "edge"};
   double thruster_time_constant = 0.0;  ///< first-order thrust lag, s; 0 = none
-  /// How the inverse thrust curve treats a demand inside the dead band's jump (design §2).
-  DeadBand dead_band = DeadBand::kNearest;
-  double servo_bandwidth_hz = 10.0;  ///< joint velocity loop bandwidth
-  double servo_integral_hz = 2.0;    ///< PI integral corner frequency
+  double servo_bandwidth_hz = 10.0;     ///< joint velocity loop bandwidth
+  double servo_integral_hz = 2.0;       ///< PI integral corner frequency
 };
 
 /// Plant-side sensors (design §5).

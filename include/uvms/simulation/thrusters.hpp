@@ -1,8 +1,9 @@
 #pragma once
 /// \file
-/// The vehicle's thrusters (design §2, §5): the allocation geometry, the inverse of the
-/// voltage-to-thrust curve, and a bank of thrusters that turns held voltages into thrusts
-/// (through an optional first-order lag) and into the base wrench u_0 = [f_0; τ_0] of eq. 13.
+/// The vehicle's thrusters (design §2, §5): the allocation geometry and a bank of thrusters that
+/// turns held voltages into thrusts (through an optional first-order lag) and into the base wrench
+/// u_0 = [f_0; τ_0] of eq. 13. The inverse of the voltage-to-thrust curve is the controller's
+/// (uvms/control/inverse_thrust.hpp).
 
 #include <Eigen/Core>
 #include <vector>
@@ -16,16 +17,6 @@ namespace uvms {
 /// The thruster matrix in Σ_0: column i is [d_i; p_i × d_i], the wrench about the vehicle's CoM
 /// (the origin of Σ_0) of a unit thrust of thruster i (direction d_i, position p_i), 6 × n.
 Eigen::Matrix<double, 6, Eigen::Dynamic> thruster_matrix(const Model& model);
-
-/// The voltage that makes `curve` produce `thrust` (N), V: each quadratic branch inverted
-/// exactly on its monotone range. A demand beyond [min_thrust, max_thrust] gives ∓max_voltage.
-/// A demand inside the dead band's jump, between the reverse edge thrust F₋ = thrust(−dead_band⁻)
-/// and the forward edge thrust F₊ = thrust(dead_band⁺), cannot be produced and is rounded by
-/// `mode`: kZero gives 0 V; kEdge gives the edge voltage on the demand's side (just beyond the
-/// band, so that the curve returns the edge thrust), or 0 V for a demand of exactly 0; kNearest
-/// gives whichever of 0 N and the edge thrust on the demand's side is nearer (a tie goes to the
-/// edge). NaN gives NaN. Never throws.
-double thrust_to_voltage(const ThrustCurve& curve, double thrust, ActuatorSettings::DeadBand mode);
 
 /// The thrusters of one Model: held voltage commands → thrusts → base wrench.
 ///
