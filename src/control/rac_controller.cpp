@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "../dynamics/unchecked.hpp"
 #include "../model/argument_checks.hpp"
 #include "uvms/dynamics/inverse_dynamics.hpp"
 #include "uvms/hydrodynamics/external_forces.hpp"
@@ -56,18 +57,17 @@ RacController::RacController(const Model& plant_model, const ControllerSettings&
   cmd_.joint_torque = settings.rac.joint_mode == RacSettings::JointMode::kTorque;
 }
 
-// x(k), ν(k), W(k) and the model quantities at the measured state
+// x(k), ν(k), W(k) and the model quantities at the measured state: the body stages of the
+// dynamics (poses, velocities, inertias, external forces), which the inverse dynamics at the end
+// of the tick reuses, and eq. 8's C and D
 void RacController::measure_task(const Measurement& m) {
   state_.r0 = m.base_position;
   state_.q0 = Eigen::Quaterniond(rpy_to_matrix(m.base_rpy));
   state_.phi = m.joint_angles;
   state_.zeta.head<6>() = m.base_velocity;
   state_.zeta.tail(model_.njoints()) = m.joint_velocities;
-  forward_kinematics(model_, data_, state_);
-  forward_velocities(model_, data_, state_);
-  body_inertias(model_, data_);
+  detail::body_stages(model_, data_, state_);
   momentum_matrices(model_, data_);
-  external_forces(model_, data_);
 
   // x = [r_0; ψ_0; p_e; ψ_e; …]; S_0e's blocks; W = [[C + E₆, D], [A, B]]
   x_.head<3>() = m.base_position;
@@ -220,8 +220,10 @@ const ControlCommand& RacController::update(const Measurement& m, int /*k*/, dou
     }
   }
 
-  // inputs from the controller model's inverse dynamics at (q, ζ, α_d)
-  const Eigen::VectorXd& u = inverse_dynamics(model_, data_, state_, alpha_d_);
+  // inputs from the controller model's inverse dynamics at (q, ζ, α_d): its recursive pass on
+  // the body stages measure_task() left in data_ (nothing since has changed them)
+  rnea_pass(model_, data_, alpha_d_);
+  const Eigen::VectorXd& u = data_.tau;
   cmd_.base_wrench = u.head<6>();
   if (cmd_.joint_torque) {
     cmd_.joint = u.tail(model_.njoints());

@@ -12,7 +12,6 @@
 #include <cassert>
 #include <limits>
 
-#include "../kinematics/poses_and_velocities.hpp"
 #include "../math/dense_ldlt.hpp"
 #include "../math/lazy_cross.hpp"
 #include "../model/argument_checks.hpp"
@@ -118,9 +117,7 @@ const Eigen::VectorXd& forward_dynamics(const Model& model, Data& data, const St
 
 const Eigen::VectorXd& detail::forward_dynamics(const Model& model, Data& data, const State& state,
                                                 const Eigen::Ref<const Eigen::VectorXd>& u) {
-  poses_and_velocities(model, data, state);
-  body_inertias(model, data);
-  external_forces(model, data);
+  body_stages(model, data, state);
   return articulated_passes(model, data, u);
 }
 

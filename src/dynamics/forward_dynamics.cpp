@@ -13,9 +13,7 @@ const Eigen::VectorXd& forward_dynamics_crba(const Model& model, Data& data, con
                                              const Eigen::Ref<const Eigen::VectorXd>& u) {
   detail::check_data_and_state("forward_dynamics_crba", model, data, state);
   detail::check_size("forward_dynamics_crba", "u", u.size(), "nv", model.nv());
-  detail::poses_and_velocities(model, data, state);
-  detail::body_inertias(model, data);
-  detail::external_forces(model, data);
+  detail::body_stages(model, data, state);
   // bias N ζ + f_D: inverse dynamics at zero acceleration
   detail::bias_pass(model, data);
   // M ζ̇ = u − bias

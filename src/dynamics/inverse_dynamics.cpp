@@ -4,9 +4,6 @@
 #include "../math/lazy_cross.hpp"
 #include "../model/argument_checks.hpp"
 #include "unchecked.hpp"
-#include "uvms/hydrodynamics/external_forces.hpp"
-#include "uvms/kinematics/kinematics.hpp"
-#include "uvms/momentum/momentum.hpp"
 
 namespace uvms {
 namespace {
@@ -116,9 +113,7 @@ const Eigen::VectorXd& inverse_dynamics(const Model& model, Data& data, const St
                                         const Eigen::Ref<const Eigen::VectorXd>& zeta_dot) {
   detail::check_data_and_state("inverse_dynamics", model, data, state);
   detail::check_size("inverse_dynamics", "zeta_dot", zeta_dot.size(), "nv", model.nv());
-  detail::poses_and_velocities(model, data, state);
-  detail::body_inertias(model, data);
-  detail::external_forces(model, data);
+  detail::body_stages(model, data, state);
   recursive_pass<false>(model, data, zeta_dot, true, data.tau);
   return data.tau;
 }

@@ -3,6 +3,10 @@
 /// The dynamics' stages without their argument checks, for the library's entry points that have
 /// checked their arguments once already (src/model/argument_checks.hpp): forward_dynamics_crba
 /// calls the bias and mass-matrix passes, rk_step forward dynamics at every stage.
+///
+/// Every dynamics entry point (forward_dynamics, forward_dynamics_crba, inverse_dynamics) and the
+/// RAC's task measurement start with the same three stages, run by body_stages(); each entry
+/// point then runs its own passes on what they left in data.
 
 #include <Eigen/Core>
 
@@ -14,6 +18,11 @@
 #include "uvms/model/state.hpp"
 
 namespace uvms::detail {
+
+/// The body stages at `state`, in order: each body's pose and velocity (poses_and_velocities:
+/// forward_kinematics and forward_velocities in one sweep, the tips included), its inertia with
+/// the added mass (body_inertias), and the external forces on it (external_forces).
+void body_stages(const Model& model, Data& data, const State& state);
 
 /// bias_pass (uvms/dynamics/inverse_dynamics.hpp), unchecked.
 void bias_pass(const Model& model, Data& data);

@@ -2,6 +2,7 @@
 #include "uvms/simulation/plant.hpp"
 
 #include <stdexcept>
+#include <string>
 
 #include "uvms/dynamics/forward_dynamics.hpp"
 
@@ -17,7 +18,11 @@ Model with_current(const Model& model, const Vec3& current) {
 
 State checked(const Model& model, const State& state) {
   if (state.phi.size() != model.njoints() || state.zeta.size() != model.nv()) {
-    throw std::invalid_argument("Plant: the initial state does not fit the model");
+    throw std::invalid_argument("Plant: the initial state has " + std::to_string(state.phi.size()) +
+                                " joint angles and " + std::to_string(state.zeta.size()) +
+                                " velocities; model '" + model.name +
+                                "' needs njoints = " + std::to_string(model.njoints()) +
+                                " and nv = " + std::to_string(model.nv()));
   }
   State s = state;
   s.q0.normalize();

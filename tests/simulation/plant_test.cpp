@@ -217,5 +217,18 @@ TEST(Plant, AStepInWhichAServoClampSwitchesIsDoneInSubsteps) {
   EXPECT_GT((calm.state().zeta - calm_many.state().zeta).norm(), 1e-12);
 }
 
+TEST(Plant, RefusesAnInitialStateOfAnotherModelNamingTheSizes) {
+  const Model model = test::load_test_model("paper_uvms");
+  const Model other = test::load_test_model("single_arm_5dof");
+  try {
+    Plant plant(model, ActuatorSettings{}, SensorSettings{}, State(other), Vec3::Zero(), 1);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("5 joint angles and 11 velocities"), std::string::npos) << what;
+    EXPECT_NE(what.find("njoints = 6 and nv = 12"), std::string::npos) << what;
+  }
+}
+
 }  // namespace
 }  // namespace uvms
