@@ -104,7 +104,7 @@ void run(const RunOptions& opt) {
 
   if (!csv) csv = std::make_unique<CsvStream>(files.log_temp(), log.names());  // no rows
   csv->finish();
-  const RunSummary summary = log.summarize(sc.bands, scenario_to_json(sc, opt.overrides));
+  const RunSummary summary = log.summarize(sc.bands, scenario_to_json(sc));
   const bool partial = !status.completed();
   files.commit(summary.json(), partial);
 
@@ -125,11 +125,13 @@ void run(const RunOptions& opt) {
               << "; the partial run is in " << files.log_path(true) << "\n";
     throw ExitCode{128 + g_signal.load()};
   }
-  if (status.outcome == RunStatus::Outcome::kNonFinite) {
+  if (status.outcome == RunStatus::Outcome::kNonFinite ||
+      status.outcome == RunStatus::Outcome::kControllerError) {
     std::cerr << "uvms run: error: the run stopped at t = " << status.t_stop
               << " s: " << status.message << "; the run up to then is in " << files.log_path(true)
               << "\n";
-    throw ExitCode{kExitNonFinite};
+    throw ExitCode{status.outcome == RunStatus::Outcome::kNonFinite ? kExitNonFinite
+                                                                    : kExitFailure};
   }
 }
 

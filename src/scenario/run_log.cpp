@@ -344,6 +344,8 @@ const char* outcome_name(RunStatus::Outcome outcome) {
       return "completed";
     case RunStatus::Outcome::kNonFinite:
       return "non_finite";
+    case RunStatus::Outcome::kControllerError:
+      return "controller_error";
     case RunStatus::Outcome::kInterrupted:
       return "interrupted";
   }

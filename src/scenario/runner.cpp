@@ -17,14 +17,6 @@
 namespace uvms {
 namespace {
 
-State initial_state(const Scenario& sc) {
-  State s(sc.model);
-  s.r0 = sc.base_position;
-  s.q0 = Eigen::Quaterniond(rpy_to_matrix(sc.base_rpy));
-  s.phi = sc.joint_angles;
-  return s;
-}
-
 std::vector<Vec3> tip_positions(const Model& model, const State& state) {
   Data data(model);
   forward_kinematics(model, data, state);
@@ -121,9 +113,20 @@ void apply(Plant& plant, const ControlCommand& cmd) {
 
 }  // namespace
 
+State initial_state(const Scenario& sc) {
+  State s(sc.model);
+  s.r0 = sc.base_position;
+  s.q0 = Eigen::Quaterniond(rpy_to_matrix(sc.base_rpy));
+  s.phi = sc.joint_angles;
+  return s;
+}
+
+TipTrajectory tip_trajectory(const Scenario& sc) {
+  return TipTrajectory(tip_positions(sc.model, initial_state(sc)), sc.trajectory);
+}
+
 std::unique_ptr<Controller> make_controller(const Scenario& sc) {
-  return controller_for(sc,
-                        TipTrajectory(tip_positions(sc.model, initial_state(sc)), sc.trajectory));
+  return controller_for(sc, tip_trajectory(sc));
 }
 
 RunLog run_scenario(const Scenario& sc, const ProgressFn& progress, const RowFn& on_row,
@@ -141,7 +144,7 @@ RunLog run_scenario(const Scenario& sc, Controller& controller, const ProgressFn
 
   const State x0 = initial_state(sc);
   Plant plant(sc.model, sc.actuators, sc.sensors, x0, sc.current, sc.seed);
-  const TipTrajectory trajectory(tip_positions(sc.model, x0), sc.trajectory);
+  const TipTrajectory trajectory = tip_trajectory(sc);
   const bool torque_mode = sc.controller.type == ControllerSettings::Type::kRac &&
                            sc.controller.rac.joint_mode == RacSettings::JointMode::kTorque;
   RunLog log(sc.model, torque_mode ? JointCommandUnit::kTorque : JointCommandUnit::kRate,
@@ -162,7 +165,16 @@ RunLog run_scenario(const Scenario& sc, Controller& controller, const ProgressFn
     // controller tick: read the sensors, compute the command, record the true state
     if (n % steps_per_tick == 0) {
       const int k = static_cast<int>(n / steps_per_tick);
-      const ControlCommand& cmd = controller.update(plant.sensors().measurement(), k, t);
+      const ControlCommand* maybe = nullptr;
+      try {
+        maybe = &controller.update(plant.sensors().measurement(), k, t);
+      } catch (const std::exception& e) {
+        stop_run(status, RunStatus::Outcome::kControllerError, t,
+                 "the controller failed at tick " + std::to_string(k) + " (t = " + format_time(t) +
+                     " s): " + e.what());
+        break;
+      }
+      const ControlCommand& cmd = *maybe;
       if (!finite(cmd)) {
         ++status.nonfinite_commands;
         stop_run(status, RunStatus::Outcome::kNonFinite, t,

@@ -659,7 +659,9 @@ Scenario parse_scenario(std::string_view yaml_text, const std::string& source,
   const std::map<std::string, std::string> overridden = apply_overrides(root, overrides);
   Reader reader(source);
   reader.set_overrides(&overridden);
-  return read_scenario(reader, Field{&root, "", line_of(root, 1)}, source, overridden);
+  Scenario s = read_scenario(reader, Field{&root, "", line_of(root, 1)}, source, overridden);
+  s.overrides = overrides;
+  return s;
 }
 
 Scenario load_scenario(const std::string& path_or_name, const std::vector<std::string>& overrides) {
@@ -693,7 +695,7 @@ const char* name_of(Enum value, const std::array<const char*, N>& names) {
   return names[static_cast<std::size_t>(value)];
 }
 
-std::string scenario_to_json(const Scenario& s, const std::vector<std::string>& overrides) {
+std::string scenario_to_json(const Scenario& s) {
   using json = nlohmann::ordered_json;
   const RacSettings& rac = s.controller.rac;
   const KinematicSettings& kin = s.controller.kinematic;
@@ -767,7 +769,7 @@ std::string scenario_to_json(const Scenario& s, const std::vector<std::string>& 
         {"tip_position_late", s.bands.tip_position_late},
         {"late_after", s.bands.late_after}}},
   };
-  j["overrides"] = overrides;
+  j["overrides"] = s.overrides;
   return j.dump(2);
 }
 

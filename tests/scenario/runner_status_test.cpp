@@ -5,6 +5,8 @@
 
 #include <atomic>
 #include <cmath>
+#include <memory>
+#include <stdexcept>
 
 #include "uvms/scenario/run_log.hpp"
 #include "uvms/scenario/runner.hpp"
@@ -86,6 +88,33 @@ TEST(RunnerStatus, CountsTheControllersEvents) {
   EXPECT_LT(st.ik_unconverged_ticks, 40);  // not t < 0.5, where the tips hold still
   EXPECT_EQ(st.base_limited_ticks, 0);
   EXPECT_EQ(st.sr_damped_ticks, 0);
+}
+
+// a controller that fails at its fourth tick, as a Python controller that raises would
+class FailingController : public Controller {
+ public:
+  explicit FailingController(const Scenario& sc) : inner_(make_controller(sc)) {}
+  const ControlCommand& update(const Measurement& m, int k, double t) override {
+    if (k == 3) throw std::runtime_error("gain table exhausted");
+    return inner_->update(m, k, t);
+  }
+
+ private:
+  std::unique_ptr<Controller> inner_;
+};
+
+TEST(RunnerStatus, AControllerThatThrowsStopsTheRunWithTheLogKept) {
+  const Scenario sc = load_scenario("case1", {"duration=2"});
+  FailingController controller(sc);
+  const RunLog log = run_scenario(sc, controller);
+  const RunStatus& st = log.status();
+  EXPECT_EQ(st.outcome, RunStatus::Outcome::kControllerError);
+  EXPECT_EQ(st.message, "the controller failed at tick 3 (t = 0.15 s): gain table exhausted");
+  EXPECT_DOUBLE_EQ(st.t_stop, 0.15);
+  EXPECT_EQ(log.rows(), 3);  // ticks 0, 1, 2
+  EXPECT_TRUE(rows_finite(log));
+  EXPECT_NE(log.summarize(sc.bands).json().find("\"outcome\": \"controller_error\""),
+            std::string::npos);
 }
 
 TEST(RunnerStatus, StopsWhenAsked) {

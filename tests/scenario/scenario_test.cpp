@@ -270,6 +270,13 @@ TEST(Scenario, SettingsAsJson) {
   EXPECT_NEAR(j["controller"]["rac"]["base_limits"]["rate"].get<double>(), std::numbers::pi / 18,
               1e-15);
   EXPECT_EQ(j["seed"], 1);
+  EXPECT_TRUE(j["overrides"].empty());
+  // the overrides, as given, are part of the scenario and of its settings
+  const Scenario o = load_scenario("case1", {"seed=7", "controller.rac.wdot_term=false"});
+  EXPECT_EQ(o.overrides, (std::vector<std::string>{"seed=7", "controller.rac.wdot_term=false"}));
+  const nlohmann::json jo = nlohmann::json::parse(scenario_to_json(o));
+  EXPECT_EQ(jo["overrides"][1], "controller.rac.wdot_term=false");
+  EXPECT_EQ(jo["seed"], 7);
 }
 
 TEST(Scenario, DeprecatedActuatorsDeadBandIsReadWithAWarning) {

@@ -77,9 +77,13 @@ TEST(CommandReplay, ReproducesTheRecordedRunExactly) {
           << recorded.names()[c] << " row " << r;
     }
   }
-  // a tick beyond the recording is an error, not a silent hold
+  // a tick beyond the recording stops the run, not a silent hold
   CommandReplay short_replay({recorder.commands().front()});
-  EXPECT_THROW(run_scenario(sc, short_replay), std::out_of_range);
+  const RunLog cut = run_scenario(sc, short_replay);
+  EXPECT_EQ(cut.status().outcome, RunStatus::Outcome::kControllerError);
+  EXPECT_NE(cut.status().message.find("no command recorded for tick 1"), std::string::npos)
+      << cut.status().message;
+  EXPECT_EQ(cut.rows(), 1);
 }
 
 }  // namespace

@@ -27,7 +27,8 @@ class CommandRecorder final : public Controller {
 };
 
 /// Returns commands[k] at tick k, ignoring the measurement. Throws std::out_of_range for a tick
-/// beyond the recording; allocates nothing.
+/// beyond the recording (which stops a run_scenario() with outcome controller_error); allocates
+/// nothing.
 class CommandReplay final : public Controller {
  public:
   explicit CommandReplay(std::vector<ControlCommand> commands) : commands_(std::move(commands)) {}

@@ -15,6 +15,9 @@ struct RunStatus {
     kCompleted,    ///< ran to the scenario's duration
     kNonFinite,    ///< stopped at the first plant state or command that was not finite
     kInterrupted,  ///< stopped on request (SIGINT or SIGTERM in `uvms run`)
+    /// stopped at the first tick whose controller threw (a controller written in Python that
+    /// raised, for one); `message` holds what it said
+    kControllerError,
   };
   Outcome outcome = Outcome::kCompleted;
   /// Simulated time at which the run stopped, s (the duration when it completed).
@@ -39,7 +42,7 @@ struct RunStatus {
   bool completed() const { return outcome == Outcome::kCompleted; }
 };
 
-/// "completed", "non_finite" or "interrupted".
+/// "completed", "non_finite", "interrupted" or "controller_error".
 const char* outcome_name(RunStatus::Outcome outcome);
 
 }  // namespace uvms

@@ -9,6 +9,8 @@
 #include <memory>
 
 #include "uvms/control/controller.hpp"
+#include "uvms/control/trajectory.hpp"
+#include "uvms/model/state.hpp"
 #include "uvms/scenario/run_log.hpp"
 #include "uvms/scenario/scenario.hpp"
 
@@ -21,6 +23,14 @@ using ProgressFn = std::function<void(double t)>;
 /// to a CsvStream, which writes log.csv while the run goes on).
 using RowFn = std::function<void(const RunLog& log, int row)>;
 
+/// The plant's state at t = 0: the vehicle at rest at the scenario's initial pose, the joints at
+/// its initial angles, at rest.
+State initial_state(const Scenario& scenario);
+
+/// The end-tips' desired paths: from their positions in initial_state() by the scenario's
+/// trajectory settings (what the controllers follow and the log's tip<Arm>_des columns hold).
+TipTrajectory tip_trajectory(const Scenario& scenario);
+
 /// The scenario's controller (RAC or the kinematic baseline) with its tip trajectory from the
 /// initial state.
 std::unique_ptr<Controller> make_controller(const Scenario& scenario);
@@ -29,7 +39,8 @@ std::unique_ptr<Controller> make_controller(const Scenario& scenario);
 /// state (errors are desired minus true), keeping every row or only the last (`rows`; the
 /// summary is the same). The log's status() says how the run ended: it stops at the first step
 /// that ends in a non-finite plant state, or the first tick whose command is not finite, with
-/// the log kept up to the last complete tick; and, at the next step, once `*stop` is true.
+/// the log kept up to the last complete tick; at the first tick whose controller throws (the
+/// exception's text in the status message); and, at the next step, once `*stop` is true.
 RunLog run_scenario(const Scenario& scenario, const ProgressFn& progress = {},
                     const RowFn& on_row = {}, RunLog::Rows rows = RunLog::Rows::kAll,
                     const std::atomic<bool>* stop = nullptr);

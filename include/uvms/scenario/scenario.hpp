@@ -69,6 +69,8 @@ struct Scenario {
   /// What the loader accepted but would rather not have (a deprecated key, for one), each as
   /// `FILE:LINE: KEY: what to change`; `uvms run` prints them. Empty for a clean file.
   std::vector<std::string> warnings;
+  /// The `KEY=VALUE` overrides it was loaded with, as given (summary.json's settings list them).
+  std::vector<std::string> overrides;
 };
 
 /// Parses a scenario from YAML text (`source` names it in messages), applying `overrides`
@@ -94,9 +96,8 @@ std::string_view builtin_scenario_text(const std::string& name);
 
 /// Every setting of the scenario as it runs, as JSON text (the file's keys, resolved: defaults
 /// filled in, angles in radians, gains as lists, enums by the names the files use), then
-/// `overrides`, the `--set` texts it was loaded with: summary.json's `settings`. The one
-/// serialiser of a scenario's settings.
-std::string scenario_to_json(const Scenario& scenario,
-                             const std::vector<std::string>& overrides = {});
+/// `overrides`, the `--set` texts it was loaded with (Scenario::overrides): summary.json's
+/// `settings`. The one serialiser of a scenario's settings.
+std::string scenario_to_json(const Scenario& scenario);
 
 }  // namespace uvms
