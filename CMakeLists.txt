@@ -25,6 +25,9 @@ option(UVMS_WITH_MUJOCO "Build the MuJoCo cross-check tests and benchmarks (need
 # AddressSanitizer and UndefinedBehaviorSanitizer on every target, stopping at the first report
 # (scripts/test-sanitizers.sh builds the suite so, in Debug, with clang)
 option(UVMS_SANITIZE "Build with ASan and UBSan" OFF)
+# the Python package's extension module (python/; `pip install .` turns it on through
+# pyproject.toml, with nanobind from PyPI)
+option(UVMS_BUILD_PYTHON "Build the Python extension module uvms._uvms (needs nanobind)" OFF)
 # libFuzzer harnesses of the loaders and the MJCF exporter (fuzz/; needs clang)
 option(UVMS_BUILD_FUZZERS "Build the libFuzzer harnesses (needs clang)" OFF)
 
@@ -134,7 +137,14 @@ if(UVMS_BUILD_APP)
   install(PROGRAMS scripts/uvms_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/uvms)
 endif()
 
+# ---- Python module ----------------------------------------------------------------------------
+if(UVMS_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 # ---- install and package config -------------------------------------------------------------
+# (not into a Python wheel: it carries the extension module alone)
+if(NOT SKBUILD)
 include(CMakePackageConfigHelpers)
 install(TARGETS uvms EXPORT uvmsTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -150,6 +160,7 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/uvmsConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/uvmsConfig.cmake ${PROJECT_BINARY_DIR}/uvmsConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/uvms)
+endif()
 
 # ---- tests and benchmarks -------------------------------------------------------------------
 if(UVMS_BUILD_TESTS)

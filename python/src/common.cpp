@@ -1,0 +1,117 @@
+// NumPy views, checked array arguments and the model-data fit check of the bindings.
+#include "common.hpp"
+
+#include <nanobind/stl/string.h>
+
+#include <string>
+
+#include "uvms/model/model.hpp"
+
+namespace uvms::python {
+
+using namespace nb::literals;
+
+namespace {
+
+using F64Vector = nb::ndarray<const double, nb::ndim<1>, nb::c_contig, nb::device::cpu>;
+using F64Matrix = nb::ndarray<const double, nb::ndim<2>, nb::device::cpu>;
+
+// "an array of shape (3, 4) and dtype int64", "a list", "a str" — what an argument was
+std::string describe(nb::handle h) {
+  if (nb::hasattr(h, "shape") && nb::hasattr(h, "dtype")) {
+    const nb::object shape = h.attr("shape"), dtype = h.attr("dtype");
+    return "an array of shape " + nb::cast<std::string>(nb::str(nb::handle(shape))) +
+           " and dtype " + nb::cast<std::string>(nb::str(nb::handle(dtype)));
+  }
+  return std::string("a ") + nb::cast<std::string>(nb::type_name(h.type()));
+}
+
+[[noreturn]] void bad_argument(const char* fn, const char* name, const std::string& wanted,
+                               nb::handle got) {
+  throw nb::value_error(
+      (std::string(fn) + ": " + name + " must be " + wanted + ", got " + describe(got)).c_str());
+}
+
+// h as a float64 NumPy array, converted from any array-like of real numbers (integers, floats),
+// or nullptr-object for anything else (booleans, complex numbers, strings, objects)
+nb::object as_float64(nb::handle h) {
+  nb::module_ numpy = nb::module_::import_("numpy");
+  nb::object a;
+  try {
+    a = numpy.attr("asarray")(h);
+  } catch (const nb::python_error&) {
+    return nb::object();
+  }
+  const std::string kind = nb::cast<std::string>(a.attr("dtype").attr("kind"));
+  if (kind != "i" && kind != "u" && kind != "f") return nb::object();
+  return numpy.attr("ascontiguousarray")(a, "dtype"_a = numpy.attr("float64"));
+}
+
+}  // namespace
+
+void PyModel::validated_edit() {
+  validate(*this);
+  ++edits;
+}
+
+void check_fit(const char* fn, const PyModel& model, const PyData& data) {
+  if (!model.check(data)) {
+    throw nb::value_error((std::string(fn) +
+                           ": data was built for another model (other bodies, joints or arms); "
+                           "build uvms.Data(model)")
+                              .c_str());
+  }
+  if (data.edits != model.edits) {
+    throw nb::value_error((std::string(fn) +
+                           ": data was built before the model's parameters were last edited "
+                           "(it caches constants of them); build a new uvms.Data(model)")
+                              .c_str());
+  }
+}
+
+nb::object view(double* data, Eigen::Index rows, Eigen::Index cols, nb::handle owner, bool writable,
+                bool vector) {
+  const std::size_t shape[2] = {static_cast<std::size_t>(rows), static_cast<std::size_t>(cols)};
+  const std::int64_t strides[2] = {1, static_cast<std::int64_t>(rows)};  // column-major
+  const std::size_t ndim = vector ? 1 : 2;
+  if (writable) {
+    return nb::ndarray<nb::numpy, double>(data, ndim, shape, owner, vector ? nullptr : strides)
+        .cast();
+  }
+  return nb::ndarray<nb::numpy, const double>(data, ndim, shape, owner, vector ? nullptr : strides)
+      .cast();
+}
+
+Eigen::Map<const Eigen::VectorXd> vector_arg(nb::handle h, const char* fn, const char* name,
+                                             Eigen::Index n, const char* size_name,
+                                             nb::object& keep) {
+  const std::string wanted =
+      "a vector of " + std::string(size_name) + " = " + std::to_string(n) + " numbers";
+  F64Vector a;
+  if (!nb::try_cast(h, a, false)) {
+    keep = as_float64(h);
+    if (!keep.is_valid() || !nb::try_cast(keep, a, false)) bad_argument(fn, name, wanted, h);
+  }
+  if (static_cast<Eigen::Index>(a.shape(0)) != n) bad_argument(fn, name, wanted, h);
+  return Eigen::Map<const Eigen::VectorXd>(a.data(), n);
+}
+
+Eigen::Vector3d vec3_arg(nb::handle h, const char* fn, const char* name) {
+  nb::object keep;
+  return vector_arg(h, fn, name, 3, "3", keep);
+}
+
+Eigen::Matrix3d mat3_arg(nb::handle h, const char* fn, const char* name) {
+  F64Matrix a;
+  nb::object keep = as_float64(h);
+  if (!keep.is_valid() || !nb::try_cast(keep, a, false) || a.shape(0) != 3 || a.shape(1) != 3) {
+    bad_argument(fn, name, "a 3 x 3 matrix of numbers", h);
+  }
+  Eigen::Matrix3d M;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) M(r, c) = a(r, c);
+  }
+  return M;
+}
+
+}  // namespace uvms::python
