@@ -129,7 +129,7 @@ void bind_algorithms(nb::module_& m) {
         }
         return vector_view(d.tau, data, false);
       },
-      "model"_a, "data"_a, "state"_a, "zeta_dot"_a,
+      "model"_a, "data"_a, "state"_a, nb::arg("zeta_dot").none(),
       "u = M ζ̇ + N ζ + f_D (eq. 13) by recursive Newton-Euler; a view of data.tau");
   m.def(
       "bias_pass",
@@ -169,7 +169,7 @@ void bind_algorithms(nb::module_& m) {
         }
         return vector_view(d.zeta_dot, data, false);
       },
-      "model"_a, "data"_a, "state"_a, "u"_a,
+      "model"_a, "data"_a, "state"_a, nb::arg("u").none(),
       "ζ̇ of eq. 13 by the articulated-body algorithm; a view of data.zeta_dot");
   m.def(
       "forward_dynamics_crba",
@@ -183,7 +183,7 @@ void bind_algorithms(nb::module_& m) {
         }
         return vector_view(d.zeta_dot, data, false);
       },
-      "model"_a, "data"_a, "state"_a, "u"_a,
+      "model"_a, "data"_a, "state"_a, nb::arg("u").none(),
       "ζ̇ of eq. 13 through M and its tree factorization (fills data.M and data.bias too)");
 }
 

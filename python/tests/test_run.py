@@ -1,0 +1,87 @@
+"""Scenarios and runs from Python against `uvms run`: the same scenario and seed give the same
+log.csv and summary.json bytes; overrides as a dict or as KEY=VALUE texts are the CLI's --set."""
+
+import json
+
+import numpy as np
+import pytest
+
+import uvms
+from conftest import run_cli, small_model
+
+
+@pytest.mark.parametrize(
+    "name, overrides",
+    [
+        ("case1", {"duration": 3}),
+        ("case2", {"duration": 2, "seed": 5, "controller.rac.wdot_term": True}),
+        ("case1", {"duration": 2, "controller.type": "kinematic", "controller.delay": 0.025}),
+    ],
+)
+def test_save_writes_the_bytes_uvms_run_writes(cli, tmp_path, name, overrides):
+    sc = uvms.load_scenario(name, overrides)
+    texts = list(sc.overrides)
+    cli_out = tmp_path / "cli"
+    args = ["run", name, "--quiet", "--out", str(cli_out)]
+    for t in texts:
+        args += ["--set", t]
+    done = run_cli(cli, *args)
+    assert done.returncode == 0, done.stderr
+    result = uvms.run(sc)
+    log_path, summary_path = result.save(str(tmp_path / "py"))
+    assert log_path.endswith("log.csv") and summary_path.endswith("summary.json")
+    assert (tmp_path / "py" / "log.csv").read_bytes() == (cli_out / "log.csv").read_bytes()
+    assert (tmp_path / "py" / "summary.json").read_bytes() == (cli_out / "summary.json").read_bytes()
+
+
+def test_overrides_as_texts_or_a_dict():
+    a = uvms.load_scenario("case1", {"duration": 2.5, "controller.rac.gamma[0]": 0.02})
+    b = uvms.load_scenario("case1", ["duration=2.5", "controller.rac.gamma[0]=0.02"])
+    assert a.overrides == b.overrides == ["duration=2.5", "controller.rac.gamma[0]=0.02"]
+    assert a.settings() == b.settings()
+    assert a.duration == 2.5
+    assert a.settings()["controller"]["rac"]["gamma"][0] == 0.02
+
+
+def test_bad_scenarios_raise_input_error(tmp_path):
+    with pytest.raises(uvms.InputError, match="--set: duration: must be > 0"):
+        uvms.load_scenario("case1", {"duration": -1})
+    with pytest.raises(uvms.InputError, match="unknown key"):
+        uvms.load_scenario("case1", {"controller.rac.gama": 0.1})
+    with pytest.raises(uvms.InputError, match="no-such.yaml"):
+        uvms.load_scenario(str(tmp_path / "no-such.yaml"))
+
+
+def test_result_columns_summary_and_dataframe():
+    r = uvms.run(uvms.load_scenario("case1", {"duration": 1}))
+    assert r.rows == 21 and r.completed
+    assert r.columns[0] == "t_s"
+    np.testing.assert_allclose(r["t_s"], np.arange(21) * 0.05, atol=1e-12)
+    assert np.shares_memory(r["t_s"], r.array)
+    assert set(r.log) == set(r.columns)
+    with pytest.raises(KeyError, match="no column 'x'"):
+        r["x"]
+    s = r.summary
+    assert s["status"]["outcome"] == "completed" and s["rows"] == 21
+    assert json.loads(r.summary_json) == s
+    assert "base position error" in r.table()
+    pd = pytest.importorskip("pandas")
+    df = r.dataframe()
+    assert isinstance(df, pd.DataFrame) and list(df.columns) == r.columns and len(df) == 21
+
+
+def test_scenario_model_and_seed_can_be_replaced():
+    sc = uvms.load_scenario("case1", {"duration": 1})
+    base = uvms.run(sc)
+    sc.seed = 2
+    other_seed = uvms.run(sc)
+    assert not np.array_equal(base.array, other_seed.array)  # the tracker noise differs
+    sc.seed = 1
+    m = sc.model
+    for b in m.bodies[1:]:
+        b.drag_coefficients = 2 * np.asarray(b.drag_coefficients)
+    sc.model = m
+    heavier_drag = uvms.run(sc)
+    assert not np.array_equal(base.array, heavier_drag.array)
+    with pytest.raises(ValueError, match="the scenario.s arms and joints"):
+        sc.model = small_model()
