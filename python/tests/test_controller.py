@@ -4,6 +4,7 @@ one gives the built-in run bit for bit, with and without a computation delay); a
 tick() stops the run and raises ControllerError from it with the partial log; a wrong command is
 refused with a clear message."""
 
+import threading
 import traceback
 
 import numpy as np
@@ -127,3 +128,23 @@ def test_a_station_keeping_controller_in_python_holds_the_vehicle():
     assert r.completed
     assert np.abs(r["base_err_x_m"]).max() < 0.05
     assert np.abs(r["base_err_yaw_rad"]).max() < 0.1
+
+
+def test_ctrl_c_stops_a_run_and_keeps_the_partial_result():
+    """SIGINT (here from a timer, as _thread.interrupt_main) while C++ runs: the runner stops at
+    its next look at Python's signal flag and run() raises KeyboardInterrupt with the result."""
+    import _thread
+
+    sc = uvms.load_scenario("case1", {"duration": 4000})  # minutes of computing if not stopped
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt) as info:
+            uvms.run(sc)
+    finally:
+        timer.cancel()
+    result = info.value.result
+    status = result.summary["status"]
+    assert status["outcome"] == "interrupted"
+    assert 0 < result.rows < 80001
+    assert status["t_stop_s"] < 4000
