@@ -9,7 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libxml2-dev
   libmujoco-dev hyperfine
   clang-14 libclang-rt-14-dev clang-format-14
-  python3-matplotlib python3-venv
+  python3-matplotlib python3-venv python3-dev
 )
 
 missing=()

@@ -121,7 +121,7 @@ void bind_algorithms(nb::module_& m) {
       "inverse_dynamics",
       [](const PyModel& model, nb::handle data, const State& state, nb::handle zeta_dot) {
         PyData& d = fit("inverse_dynamics", model, data);
-        nb::object keep;
+        ArgHold keep;
         const auto a = vector_arg(zeta_dot, "inverse_dynamics", "zeta_dot", model.nv(), "nv", keep);
         {
           Release r;
@@ -161,7 +161,7 @@ void bind_algorithms(nb::module_& m) {
       "forward_dynamics",
       [](const PyModel& model, nb::handle data, const State& state, nb::handle u) {
         PyData& d = fit("forward_dynamics", model, data);
-        nb::object keep;
+        ArgHold keep;
         const auto in = vector_arg(u, "forward_dynamics", "u", model.nv(), "nv", keep);
         {
           Release r;
@@ -175,7 +175,7 @@ void bind_algorithms(nb::module_& m) {
       "forward_dynamics_crba",
       [](const PyModel& model, nb::handle data, const State& state, nb::handle u) {
         PyData& d = fit("forward_dynamics_crba", model, data);
-        nb::object keep;
+        ArgHold keep;
         const auto in = vector_arg(u, "forward_dynamics_crba", "u", model.nv(), "nv", keep);
         {
           Release r;

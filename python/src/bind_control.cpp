@@ -44,7 +44,7 @@ void vector_setting(nb::class_<S>& c, const char* name, Eigen::VectorXd S::*memb
   c.def_prop_rw(
       name, [member](const S& s) { return Eigen::VectorXd(s.*member); },
       [member, name](S& s, nb::handle v) {
-        nb::object keep;
+        ArgHold keep;
         s.*member = vector_arg(v, "uvms settings", name, nb::len(v), "the task size", keep);
       },
       doc);
@@ -112,7 +112,16 @@ void bind_control(nb::module_& m) {
       .def_rw("displacement", &TrajectorySettings::displacement, "Δp per arm, Σ_I, m");
 
   nb::class_<TipTrajectory>(m, "TipTrajectory", "The end-tips' desired paths p_d(t) per arm.")
-      .def(nb::init<std::vector<Vec3>, const TrajectorySettings&>(), "initial_tips"_a, "settings"_a)
+      .def(
+          "__init__",
+          [](TipTrajectory* p, nb::handle initial_tips, nb::handle settings) {
+            std::vector<Vec3> tips;
+            for (nb::handle tip : initial_tips) {
+              tips.push_back(vec3_arg(tip, "uvms.TipTrajectory", "initial_tips[i]"));
+            }
+            new (p) TipTrajectory(std::move(tips), settings_arg<TrajectorySettings>(settings));
+          },
+          "initial_tips"_a, "settings"_a)
       .def_prop_ro("narms", &TipTrajectory::narms)
       .def("position", &TipTrajectory::position, "arm"_a, "t"_a)
       .def("velocity", &TipTrajectory::velocity, "arm"_a, "t"_a)
@@ -198,14 +207,16 @@ void bind_control(nb::module_& m) {
 
   nb::class_<ControlCommand>(m, "ControlCommand",
                              "One tick's output: joint servo commands and thruster voltages "
-                             "(what the plant acts on), and what the log records. Arrays are "
+                             "(what the plant acts on: joint, joint_torque, voltages), and what "
+                             "the log records of the controller (joint, cond_W, "
+                             "thruster_saturated) or the run status counts (events). Arrays are "
                              "writable views.")
       .def(nb::init<int, int>(), "njoints"_a, "nthrusters"_a, "zero commands")
       .def_prop_rw(
           "joint",
           [](nb::handle self) { return vector_view(nb::cast<ControlCommand&>(self).joint, self); },
           [](ControlCommand& c, nb::handle v) {
-            nb::object keep;
+            ArgHold keep;
             c.joint =
                 vector_arg(v, "uvms.ControlCommand", "joint", c.joint.size(), "njoints", keep);
           },
@@ -217,7 +228,7 @@ void bind_control(nb::module_& m) {
             return vector_view(nb::cast<ControlCommand&>(self).voltages, self);
           },
           [](ControlCommand& c, nb::handle v) {
-            nb::object keep;
+            ArgHold keep;
             c.voltages = vector_arg(v, "uvms.ControlCommand", "voltages", c.voltages.size(),
                                     "nthrusters", keep);
           },
@@ -227,14 +238,30 @@ void bind_control(nb::module_& m) {
           [](nb::handle self) {
             return vector_view(nb::cast<ControlCommand&>(self).thrusts, self);
           },
-          "thrusts allocated, N (logged)")
+          "thrusts the allocation chose, N (after clamping to each range)")
       .def_prop_ro(
           "base_wrench",
           [](nb::handle self) {
             return vector_view(nb::cast<ControlCommand&>(self).base_wrench, self);
           },
-          "demanded u_0 = [f_0; τ_0], Σ_I (logged)")
-      .def_rw("thruster_saturated", &ControlCommand::thruster_saturated)
+          "demanded u_0 = [f_0; τ_0], Σ_I")
+      .def_prop_rw(
+          "thruster_saturated",
+          [](const ControlCommand& c) {
+            std::vector<bool> out;
+            for (char f : c.thruster_saturated) out.push_back(f != 0);
+            return out;
+          },
+          [](ControlCommand& c, const std::vector<bool>& flags) {
+            if (flags.size() != c.thruster_saturated.size()) {
+              throw nb::value_error(("uvms.ControlCommand: thruster_saturated must have "
+                                     "nthrusters = " +
+                                     std::to_string(c.thruster_saturated.size()) + " entries")
+                                        .c_str());
+            }
+            for (std::size_t i = 0; i < flags.size(); ++i) c.thruster_saturated[i] = flags[i];
+          },
+          "per thruster: the allocation hit its range (the log's sat_<thruster> columns)")
       .def_rw("cond_W", &ControlCommand::cond_W)
       .def_rw("events", &ControlCommand::events);
 
@@ -261,7 +288,7 @@ void bind_control(nb::module_& m) {
       .def(
           "allocate",
           [](const ThrusterAllocation& a, nb::handle u0, nb::handle R, ControlCommand& cmd) {
-            nb::object keep;
+            ArgHold keep;
             const Vec6 w = vector_arg(u0, "ThrusterAllocation.allocate", "u0", 6, "6", keep);
             a.allocate(w, mat3_arg(R, "ThrusterAllocation.allocate", "R_I0"), cmd);
           },
@@ -271,16 +298,16 @@ void bind_control(nb::module_& m) {
       .def("wrench", &ThrusterAllocation::wrench, "thrusts"_a, "R_I0"_a)
       .def_prop_ro("nthrusters", &ThrusterAllocation::nthrusters);
 
-  nb::class_<Controller>(m, "NativeController",
+  nb::class_<Controller>(m, "NativeController", nb::is_weak_referenceable(),
                          "A controller implemented in C++ (the runner calls it directly)");
 
-  nb::class_<RacController, Controller>(m, "RacController",
+  nb::class_<RacController, Controller>(m, "RacController", nb::is_weak_referenceable(),
                                         "Digital resolved acceleration control (eq. 16-19)")
       .def(
           "__init__",
-          [](RacController* c, const PyModel& model, const ControllerSettings& settings,
+          [](RacController* c, const PyModel& model, nb::handle settings,
              const TipTrajectory& trajectory, nb::handle base_position, nb::handle base_rpy) {
-            new (c) RacController(model, settings, trajectory,
+            new (c) RacController(model, settings_arg<ControllerSettings>(settings), trajectory,
                                   vec3_arg(base_position, "RacController", "base_position"),
                                   vec3_arg(base_rpy, "RacController", "base_rpy"));
           },
@@ -309,14 +336,14 @@ void bind_control(nb::module_& m) {
       .def_prop_ro("momentum_rate", [](const RacController& c) { return Vec6(c.momentum_rate()); })
       .def_prop_ro("model", [](const RacController& c) { return PyModel(c.model()); });
 
-  nb::class_<KinematicController, Controller>(m, "KinematicController",
+  nb::class_<KinematicController, Controller>(m, "KinematicController", nb::is_weak_referenceable(),
                                               "The kinematic baseline (design §7)")
       .def(
           "__init__",
-          [](KinematicController* c, const PyModel& model, const ControllerSettings& settings,
+          [](KinematicController* c, const PyModel& model, nb::handle settings,
              const TipTrajectory& trajectory, nb::handle base_position, nb::handle base_rpy) {
             new (c)
-                KinematicController(model, settings, trajectory,
+                KinematicController(model, settings_arg<ControllerSettings>(settings), trajectory,
                                     vec3_arg(base_position, "KinematicController", "base_position"),
                                     vec3_arg(base_rpy, "KinematicController", "base_rpy"));
           },
@@ -339,8 +366,8 @@ void bind_control(nb::module_& m) {
 
   m.def(
       "controller_model",
-      [](const PyModel& plant, const ControllerSettings& s) {
-        return PyModel(controller_model(plant, s));
+      [](const PyModel& plant, nb::handle s) {
+        return PyModel(controller_model(plant, settings_arg<ControllerSettings>(s)));
       },
       "plant_model"_a, "settings"_a, "the controller's own model (added mass and drag scaled)");
 }

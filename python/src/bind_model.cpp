@@ -224,7 +224,7 @@ void bind_model(nb::module_& m) {
       .def_prop_rw(
           "reference_angles", [](const PyModel& s) { return s.reference_angles; },
           [](PyModel& s, nb::handle v) {
-            nb::object keep;
+            ArgHold keep;
             const Eigen::VectorXd angles =
                 vector_arg(v, "uvms.Model", "reference_angles", s.njoints(), "njoints", keep);
             s.reference_angles = angles;

@@ -120,8 +120,10 @@ void bind_scenario(nb::module_& m) {
             s.model = model;
             s.model.environment.current = s.current;  // as the loader does
           },
-          "the plant's model (a copy); assign a model of the same arms and joints, whose "
-          "current becomes the scenario's")
+          "the plant's model, from which the scenario's own controller also builds its model "
+          "(make_controller, controller_model): a copy; assign a model of the same arms and "
+          "joints, whose current becomes the scenario's. To give the plant a model the "
+          "controller does not know, run with a controller made before the assignment")
       .def_rw("seed", &Scenario::seed, "every random number comes from it")
       .def_ro("duration", &Scenario::duration, "s")
       .def_ro("step", &Scenario::step, "h, s")

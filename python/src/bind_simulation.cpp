@@ -73,7 +73,7 @@ void bind_simulation(nb::module_& m) {
             return vector_view(nb::cast<Measurement&>(self).base_velocity, self);
           },
           [](Measurement& s, nb::handle v) {
-            nb::object keep;
+            ArgHold keep;
             s.base_velocity = vector_arg(v, "uvms.Measurement", "base_velocity", 6, "6", keep);
           },
           "estimated [ṙ_0; ω_0], Σ_I")
@@ -83,7 +83,7 @@ void bind_simulation(nb::module_& m) {
             return vector_view(nb::cast<Measurement&>(self).joint_angles, self);
           },
           [](Measurement& s, nb::handle v) {
-            nb::object keep;
+            ArgHold keep;
             const Eigen::Index n = nb::len(v);
             s.joint_angles = vector_arg(v, "uvms.Measurement", "joint_angles", n, "njoints", keep);
           },
@@ -94,7 +94,7 @@ void bind_simulation(nb::module_& m) {
             return vector_view(nb::cast<Measurement&>(self).joint_velocities, self);
           },
           [](Measurement& s, nb::handle v) {
-            nb::object keep;
+            ArgHold keep;
             const Eigen::Index n = nb::len(v);
             s.joint_velocities =
                 vector_arg(v, "uvms.Measurement", "joint_velocities", n, "njoints", keep);
@@ -107,15 +107,15 @@ void bind_simulation(nb::module_& m) {
                     "thruster voltages and servo commands in, sensor readings out.")
       .def(
           "__init__",
-          [](Plant* p, const PyModel& model, const State& initial,
-             const ActuatorSettings& actuators, const SensorSettings& sensors, nb::handle current,
-             std::uint64_t seed) {
+          [](Plant* p, const PyModel& model, const State& initial, nb::handle actuators,
+             nb::handle sensors, nb::handle current, std::uint64_t seed) {
             const Vec3 c = current.is_none() ? Vec3(model.environment.current)
                                              : vec3_arg(current, "uvms.Plant", "current");
-            new (p) Plant(model, actuators, sensors, initial, c, seed);
+            new (p) Plant(model, settings_arg<ActuatorSettings>(actuators),
+                          settings_arg<SensorSettings>(sensors), initial, c, seed);
           },
-          "model"_a, "initial"_a, "actuators"_a = ActuatorSettings(),
-          "sensors"_a = SensorSettings(), "current"_a = nb::none(), "seed"_a = 1,
+          "model"_a, "initial"_a, "actuators"_a = nb::none(), "sensors"_a = nb::none(),
+          "current"_a = nb::none(), "seed"_a = 1,
           "the plant at `initial`, time 0 (current: the model's when None)")
       .def(
           "step",
@@ -144,7 +144,7 @@ void bind_simulation(nb::module_& m) {
       .def(
           "set_voltages",
           [](Plant& p, nb::handle v) {
-            nb::object keep;
+            ArgHold keep;
             p.thrusters().set_voltages(vector_arg(v, "Plant.set_voltages", "voltages",
                                                   p.thrusters().size(), "nthrusters", keep));
           },
@@ -152,7 +152,7 @@ void bind_simulation(nb::module_& m) {
       .def(
           "set_velocity_commands",
           [](Plant& p, nb::handle v) {
-            nb::object keep;
+            ArgHold keep;
             p.servos().set_velocity_commands(vector_arg(v, "Plant.set_velocity_commands", "rates",
                                                         p.model().njoints(), "njoints", keep));
           },
@@ -160,7 +160,7 @@ void bind_simulation(nb::module_& m) {
       .def(
           "set_torque_commands",
           [](Plant& p, nb::handle v) {
-            nb::object keep;
+            ArgHold keep;
             p.servos().set_torque_commands(vector_arg(v, "Plant.set_torque_commands", "torques",
                                                       p.model().njoints(), "njoints", keep));
           },

@@ -28,7 +28,7 @@ struct BodyDataRef {
 template <class Derived>
 void set_sized(Eigen::PlainObjectBase<Derived>& dst, nb::handle v, const char* name,
                const char* size_name) {
-  nb::object keep;
+  ArgHold keep;
   dst = vector_arg(v, "uvms.State", name, dst.size(), size_name, keep);
 }
 
@@ -55,7 +55,7 @@ void bind_state(nb::module_& m) {
           "q0",
           [](const State& s) { return Eigen::Vector4d(s.q0.w(), s.q0.x(), s.q0.y(), s.q0.z()); },
           [](State& s, nb::handle v) {
-            nb::object keep;
+            ArgHold keep;
             const Eigen::Vector4d q = vector_arg(v, "uvms.State", "q0", 4, "4", keep);
             if (!(std::abs(q.norm() - 1.0) <= 1e-6)) {
               throw nb::value_error(("uvms.State: q0 must be a unit quaternion [w, x, y, z] "

@@ -3,6 +3,8 @@
 
 #include <nanobind/stl/string.h>
 
+#include <atomic>
+#include <cstring>
 #include <string>
 
 #include "uvms/model/model.hpp"
@@ -54,11 +56,16 @@ void PyModel::validated_edit() {
   ++edits;
 }
 
+std::uint64_t PyModel::next_id() {
+  static std::atomic<std::uint64_t> next{1};
+  return next++;
+}
+
 void check_fit(const char* fn, const PyModel& model, const PyData& data) {
-  if (!model.check(data)) {
+  if (!model.check(data) || data.model_id != model.id) {
     throw nb::value_error((std::string(fn) +
-                           ": data was built for another model (other bodies, joints or arms); "
-                           "build uvms.Data(model)")
+                           ": data was built for another model object (its constants may be of "
+                           "other parameters); build uvms.Data(model) for this one")
                               .c_str());
   }
   if (data.edits != model.edits) {
@@ -83,21 +90,56 @@ nb::object view(double* data, Eigen::Index rows, Eigen::Index cols, nb::handle o
 }
 
 Eigen::Map<const Eigen::VectorXd> vector_arg(nb::handle h, const char* fn, const char* name,
-                                             Eigen::Index n, const char* size_name,
-                                             nb::object& keep) {
+                                             Eigen::Index n, const char* size_name, ArgHold& hold) {
   const std::string wanted =
       "a vector of " + std::string(size_name) + " = " + std::to_string(n) + " numbers";
-  F64Vector a;
-  if (!nb::try_cast(h, a, false)) {
-    keep = as_float64(h);
-    if (!keep.is_valid() || !nb::try_cast(keep, a, false)) bad_argument(fn, name, wanted, h);
+  // the fast path: a contiguous float64 buffer of the right size, read in place
+  if (PyObject_CheckBuffer(h.ptr())) {
+    if (PyObject_GetBuffer(h.ptr(), &hold.buffer, PyBUF_ND | PyBUF_FORMAT | PyBUF_C_CONTIGUOUS) ==
+        0) {
+      hold.has_buffer = true;
+      const Py_buffer& b = hold.buffer;
+      if (b.ndim == 1 && b.itemsize == 8 && b.format != nullptr &&
+          (std::strcmp(b.format, "d") == 0 || std::strcmp(b.format, "<d") == 0 ||
+           std::strcmp(b.format, "=d") == 0)) {
+        if (b.shape[0] != n) bad_argument(fn, name, wanted, h);
+        return Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(b.buf), n);
+      }
+    } else {
+      PyErr_Clear();  // not contiguous, or no such buffer: the general path below
+    }
   }
-  if (static_cast<Eigen::Index>(a.shape(0)) != n) bad_argument(fn, name, wanted, h);
+  // a list or tuple of numbers (not booleans): read one by one
+  if (PyList_CheckExact(h.ptr()) || PyTuple_CheckExact(h.ptr())) {
+    nb::sequence seq = nb::borrow<nb::sequence>(h);
+    if (static_cast<Eigen::Index>(nb::len(seq)) != n) bad_argument(fn, name, wanted, h);
+    hold.values.resize(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      nb::handle x = seq[static_cast<std::size_t>(i)];
+      const double v = PyBool_Check(x.ptr()) ? -1.0 : PyFloat_AsDouble(x.ptr());
+      if (PyBool_Check(x.ptr()) || (v == -1.0 && PyErr_Occurred())) {
+        PyErr_Clear();
+        bad_argument(fn, name,
+                     wanted + " (element " + std::to_string(i) + " is a " +
+                         nb::cast<std::string>(nb::type_name(x.type())) + ")",
+                     h);
+      }
+      hold.values[i] = v;
+    }
+    return Eigen::Map<const Eigen::VectorXd>(hold.values.data(), n);
+  }
+  // another array-like of real numbers: converted once
+  F64Vector a;
+  hold.converted = as_float64(h);
+  if (!hold.converted.is_valid() || !nb::try_cast(hold.converted, a, false) ||
+      static_cast<Eigen::Index>(a.shape(0)) != n) {
+    bad_argument(fn, name, wanted, h);
+  }
   return Eigen::Map<const Eigen::VectorXd>(a.data(), n);
 }
 
 Eigen::Vector3d vec3_arg(nb::handle h, const char* fn, const char* name) {
-  nb::object keep;
+  ArgHold keep;
   return vector_arg(h, fn, name, 3, "3", keep);
 }
 

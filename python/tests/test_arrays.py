@@ -50,18 +50,28 @@ def test_state_arrays_are_writable_views(model):
         ("abc", "a str"),
         (None, "a NoneType"),
         ([1.0, 2.0], "a list"),
+        ([1.0] * 11 + [True], r"a vector of nv = 12 numbers \(element 11 is a bool\), got a list"),
+        ([1.0] * 11 + ["x"], r"a vector of nv = 12 numbers \(element 11 is a str\), got a list"),
     ],
 )
 def test_bad_arguments_name_the_function_and_argument(model, bad, got):
     data, s = uvms.Data(model), uvms.State(model)
-    with pytest.raises(ValueError, match=r"^forward_dynamics: u must be a vector of nv = 12 numbers, got " + got):
+    with pytest.raises(ValueError, match=r"^forward_dynamics: u must be " + (got if got.startswith("a vector") else "a vector of nv = 12 numbers, got " + got)):
         uvms.forward_dynamics(model, data, s, bad)
 
 
 def test_real_array_likes_are_converted(model):
     data, s = uvms.Data(model), uvms.State(model)
     ref = uvms.forward_dynamics(model, data, s, np.arange(12.0)).copy()
-    for u in (list(range(12)), np.arange(12), np.arange(12, dtype=np.float32), np.arange(24.0)[::2] / 2):
+    for u in (
+        list(range(12)),
+        tuple(float(x) for x in range(12)),
+        [np.int64(x) for x in range(12)],
+        np.arange(12),
+        np.arange(12, dtype=np.float32),
+        np.arange(24.0)[::2] / 2,  # not contiguous
+        memoryview(np.arange(12.0)),
+    ):
         np.testing.assert_array_equal(uvms.forward_dynamics(model, data, s, u), ref)
 
 

@@ -79,10 +79,11 @@ def test_lifetimes():
     assert body.mass > 0  # the body keeps its model
     body.mass = 4.0
     phi[0] = 1.0  # the view keeps its State
-    # and a Data outliving its model is only its own copy of what it needs: it still works
+    # a Data outliving its model cannot be used with another model object, a copy included
     m2 = uvms.Model.default()
     d2 = uvms.Data(m2)
     copy_of_m2 = m2.copy()
     del m2
     gc.collect()
-    uvms.forward_dynamics(copy_of_m2, d2, uvms.State(copy_of_m2), np.zeros(12))
+    with pytest.raises(ValueError, match="built for another model object"):
+        uvms.forward_dynamics(copy_of_m2, d2, uvms.State(copy_of_m2), np.zeros(12))

@@ -85,3 +85,20 @@ def test_scenario_model_and_seed_can_be_replaced():
     assert not np.array_equal(base.array, heavier_drag.array)
     with pytest.raises(ValueError, match="the scenario.s arms and joints"):
         sc.model = small_model()
+
+
+def test_scenario_settings_are_read_only_and_still_usable():
+    sc = uvms.load_scenario("case1", {"duration": 1})
+    assert sc.controller.period == 0.05 and sc.controller.rac.wdot_term
+    with pytest.raises(AttributeError, match=r"scenario.controller.rac.wdot_term is read-only"):
+        sc.controller.rac.wdot_term = False
+    gamma = sc.controller.rac.gamma
+    with pytest.raises(ValueError):
+        gamma[0] = 1.0  # a read-only copy
+    # and passed as they are where settings are taken
+    c = uvms.RacController(sc.model, sc.controller, sc.tip_trajectory(), sc.base_position, sc.base_rpy)
+    np.testing.assert_array_equal(uvms.run(sc, c).array, uvms.run(sc).array)
+    uvms.Plant(sc.model, sc.initial_state(), sc.actuators, sc.sensors, seed=sc.seed)
+    # a built-in controller keeps its state: a second run with it is refused
+    with pytest.raises(ValueError, match="has run before"):
+        uvms.run(sc, c)

@@ -8,6 +8,7 @@ log as a dict of columns or a pandas DataFrame. docs/python.md is the guide.
 
 from __future__ import annotations
 
+import weakref
 from typing import Any, Mapping, Sequence
 
 import numpy as np
@@ -137,6 +138,9 @@ def _override_text(key: str, value: Any) -> str:
     return f"{key}={yaml(value)}"
 
 
+_native_used: "weakref.WeakSet[NativeController]" = weakref.WeakSet()
+
+
 def load_scenario(
     name_or_path: str,
     overrides: Mapping[str, Any] | Sequence[str] | None = None,
@@ -168,9 +172,17 @@ def run(
     Python controller raises ControllerError from it."""
     if not isinstance(scenario, Scenario):
         scenario = load_scenario(scenario)
-    if controller is not None and not isinstance(controller, NativeController):
-        if hasattr(controller, "reset"):
-            controller.reset(scenario)
+    if isinstance(controller, NativeController):
+        # a built-in controller keeps its state (filters, the last command, ...) from tick to
+        # tick and cannot be reset: a second run would start from the end of the first
+        if controller in _native_used:
+            raise ValueError(
+                "uvms.run: this built-in controller has run before and keeps that run's state; "
+                "make a new one (scenario.make_controller()) for each run"
+            )
+        _native_used.add(controller)
+    elif controller is not None and hasattr(controller, "reset"):
+        controller.reset(scenario)
     result = _uvms._run(scenario, controller, progress)
     error = result._take_error()
     if error is not None:
@@ -186,6 +198,75 @@ def run(
     if result.summary["status"]["outcome"] == "controller_error":
         raise ControllerError(result.summary["status"]["message"], result)
     return result
+
+
+class _ReadOnly:
+    """A scenario's settings, read-only: an assignment to a copy would be lost without a word.
+    Changes go through the loader, which checks them: load_scenario(name, overrides)."""
+
+    __slots__ = ("_obj", "_path")
+
+    def __init__(self, obj: Any, path: str):
+        object.__setattr__(self, "_obj", obj)
+        object.__setattr__(self, "_path", path)
+
+    def __getattr__(self, name: str) -> Any:
+        value = getattr(self._obj, name)
+        if type(value).__module__ == _uvms.__name__ and not callable(value):
+            return _ReadOnly(value, f"{self._path}.{name}")
+        if isinstance(value, np.ndarray):
+            value = value.copy()
+            value.flags.writeable = False
+        return value
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        raise AttributeError(
+            f"scenario.{self._path}.{name} is read-only: give the change as an override, "
+            f"uvms.load_scenario(name, {{'{self._path}.{name}': ...}}) (the keys are in "
+            "docs/scenario_format.md), which checks it"
+        )
+
+    def copy(self) -> Any:
+        """A writable copy of the settings object (e.g. to build a controller from)."""
+        return self._obj
+
+    def __repr__(self) -> str:
+        return f"<read-only scenario.{self._path}: {type(self._obj).__name__}>"
+
+
+def _settings_property(name: str) -> property:
+    getter = getattr(Scenario, name).fget
+
+    def get(self: Scenario) -> Any:
+        return _ReadOnly(getter(self), name)
+
+    return property(get, doc=f"the scenario's {name} settings (read-only; see load_scenario)")
+
+
+for _name in ("trajectory", "controller", "actuators", "sensors", "bands"):
+    setattr(Scenario, _name, _settings_property(_name))
+del _name
+
+
+def _plain(value: Any) -> Any:
+    return value._obj if isinstance(value, _ReadOnly) else value
+
+
+def _taking_read_only(f):
+    """f, accepting a scenario's read-only settings where it takes settings objects."""
+
+    def call(*args, **kwargs):
+        return f(*[_plain(a) for a in args], **{k: _plain(v) for k, v in kwargs.items()})
+
+    call.__doc__, call.__name__ = f.__doc__, getattr(f, "__name__", "call")
+    return call
+
+
+# the constructors and functions that take settings: sc.controller etc. may be passed as they are
+for _cls in (Plant, RacController, KinematicController, TipTrajectory):
+    _cls.__init__ = _taking_read_only(_cls.__init__)
+controller_model = _taking_read_only(controller_model)
+del _cls
 
 
 def _log(self: RunResult) -> dict[str, np.ndarray]:
