@@ -25,26 +25,65 @@ PyData& fit(const char* fn, const PyModel& model, nb::handle data) {
   return d;
 }
 
+// fn(model, data, state, vector) of eq. 13, returning a view of the data vector it fills
+using Eq13Fn = const Eigen::VectorXd& (*)(const Model&, Data&, const State&,
+                                          const Eigen::Ref<const Eigen::VectorXd>&);
+template <Eq13Fn kAlgorithm>
+void def_eq13(nb::module_& m, const char* name, const char* arg, const char* doc) {
+  m.def(
+      name,
+      [name, arg](const PyModel& model, nb::handle data, const State& state, nb::handle v) {
+        PyData& d = fit(name, model, data);
+        ArgHold keep;
+        const auto in = vector_arg(v, name, arg, model.nv(), "nv", keep);
+        const Eigen::VectorXd* out = nullptr;
+        {
+          Release r;
+          out = &kAlgorithm(model, d, state, in);
+        }
+        return vector_view(const_cast<Eigen::VectorXd&>(*out), data, false);
+      },
+      "model"_a, "data"_a, "state"_a, nb::arg(arg).none(), doc);
+}
+
+// a stage that fills data at a state, fn(model, data, state), or from what is in data already,
+// fn(model, data); returns nothing
+using StateStageFn = void (*)(const Model&, Data&, const State&);
+using DataStageFn = void (*)(const Model&, Data&);
+template <StateStageFn kStage>
+void def_stage(nb::module_& m, const char* name, const char* doc) {
+  m.def(
+      name,
+      [name](const PyModel& model, nb::handle data, const State& state) {
+        PyData& d = fit(name, model, data);
+        Release r;
+        kStage(model, d, state);
+      },
+      "model"_a, "data"_a, "state"_a, doc);
+}
+template <DataStageFn kStage>
+void def_stage(nb::module_& m, const char* name, const char* doc) {
+  m.def(
+      name,
+      [name](const PyModel& model, nb::handle data) {
+        PyData& d = fit(name, model, data);
+        Release r;
+        kStage(model, d);
+      },
+      "model"_a, "data"_a, doc);
+}
+
 }  // namespace
 
 void bind_algorithms(nb::module_& m) {
-  m.def(
-      "forward_kinematics",
-      [](const PyModel& model, nb::handle data, const State& state) {
-        PyData& d = fit("forward_kinematics", model, data);
-        Release r;
-        forward_kinematics(model, d, state);
-      },
-      "model"_a, "data"_a, "state"_a,
+  def_stage<&forward_kinematics>(
+      m, "forward_kinematics",
       "body poses and end-tips into data (eq. 1-2); reads state.r0, q0, phi");
-  m.def(
-      "forward_velocities",
-      [](const PyModel& model, nb::handle data, const State& state) {
-        PyData& d = fit("forward_velocities", model, data);
-        Release r;
-        forward_velocities(model, d, state);
-      },
-      "model"_a, "data"_a, "state"_a, "body velocities (eq. 6-7); needs forward_kinematics");
+  def_stage<&forward_velocities>(m, "forward_velocities",
+                                 "body velocities (eq. 6-7); needs forward_kinematics");
+  def_stage<&body_inertias>(m, "body_inertias", "M_T and I_T of every body in Σ_I (eq. 4-5)");
+  def_stage<&external_forces>(m, "external_forces",
+                              "drag, gravity and buoyancy on every body (eq. 9-12)");
   m.def(
       "arm_jacobians",
       [](const PyModel& model, nb::handle data, int arm) {
@@ -61,14 +100,6 @@ void bind_algorithms(nb::module_& m) {
       },
       "model"_a, "data"_a, "arm"_a,
       "(A, B) of eq. 3, ν_e = A ν_0 + B φ̇ of the arm; needs forward_kinematics");
-  m.def(
-      "body_inertias",
-      [](const PyModel& model, nb::handle data) {
-        PyData& d = fit("body_inertias", model, data);
-        Release r;
-        body_inertias(model, d);
-      },
-      "model"_a, "data"_a, "M_T and I_T of every body in Σ_I (eq. 4-5)");
   m.def(
       "momentum_matrices",
       [](const PyModel& model, nb::handle data) {
@@ -98,14 +129,6 @@ void bind_algorithms(nb::module_& m) {
       },
       "model"_a, "data"_a, "with added mass, J");
   m.def(
-      "external_forces",
-      [](const PyModel& model, nb::handle data) {
-        PyData& d = fit("external_forces", model, data);
-        Release r;
-        external_forces(model, d);
-      },
-      "model"_a, "data"_a, "drag, gravity and buoyancy on every body (eq. 9-12)");
-  m.def(
       "resultant_external_wrench",
       [](const PyModel& model, nb::handle data) {
         return resultant_external_wrench(model, fit("resultant_external_wrench", model, data));
@@ -117,20 +140,6 @@ void bind_algorithms(nb::module_& m) {
         return drag_power(model, fit("drag_power", model, data));
       },
       "model"_a, "data"_a, "power of the drag forces, W (≤ 0 in still water)");
-  m.def(
-      "inverse_dynamics",
-      [](const PyModel& model, nb::handle data, const State& state, nb::handle zeta_dot) {
-        PyData& d = fit("inverse_dynamics", model, data);
-        ArgHold keep;
-        const auto a = vector_arg(zeta_dot, "inverse_dynamics", "zeta_dot", model.nv(), "nv", keep);
-        {
-          Release r;
-          inverse_dynamics(model, d, state, a);
-        }
-        return vector_view(d.tau, data, false);
-      },
-      "model"_a, "data"_a, "state"_a, nb::arg("zeta_dot").none(),
-      "u = M ζ̇ + N ζ + f_D (eq. 13) by recursive Newton-Euler; a view of data.tau");
   m.def(
       "bias_pass",
       [](const PyModel& model, nb::handle data) {
@@ -157,34 +166,16 @@ void bind_algorithms(nb::module_& m) {
       "model"_a, "data"_a,
       "M(q) by composite rigid bodies, added mass inside; needs forward_kinematics and "
       "body_inertias; a view of data.M");
-  m.def(
-      "forward_dynamics",
-      [](const PyModel& model, nb::handle data, const State& state, nb::handle u) {
-        PyData& d = fit("forward_dynamics", model, data);
-        ArgHold keep;
-        const auto in = vector_arg(u, "forward_dynamics", "u", model.nv(), "nv", keep);
-        {
-          Release r;
-          forward_dynamics(model, d, state, in);
-        }
-        return vector_view(d.zeta_dot, data, false);
-      },
-      "model"_a, "data"_a, "state"_a, nb::arg("u").none(),
+  def_eq13<&inverse_dynamics>(
+      m, "inverse_dynamics", "zeta_dot",
+      "u = M ζ̇ + N ζ + f_D (eq. 13) by recursive Newton-Euler; a view of data.tau");
+  def_eq13<&forward_dynamics>(
+      m, "forward_dynamics", "u",
       "ζ̇ of eq. 13 by the articulated-body algorithm; a view of data.zeta_dot");
-  m.def(
-      "forward_dynamics_crba",
-      [](const PyModel& model, nb::handle data, const State& state, nb::handle u) {
-        PyData& d = fit("forward_dynamics_crba", model, data);
-        ArgHold keep;
-        const auto in = vector_arg(u, "forward_dynamics_crba", "u", model.nv(), "nv", keep);
-        {
-          Release r;
-          forward_dynamics_crba(model, d, state, in);
-        }
-        return vector_view(d.zeta_dot, data, false);
-      },
-      "model"_a, "data"_a, "state"_a, nb::arg("u").none(),
-      "ζ̇ of eq. 13 through M and its tree factorization (fills data.M and data.bias too)");
+  def_eq13<&forward_dynamics_crba>(
+      m, "forward_dynamics_crba", "u",
+      "ζ̇ of eq. 13 through M and its tree factorization (fills data.M and data.bias too); a "
+      "view of data.zeta_dot");
 }
 
 }  // namespace uvms::python

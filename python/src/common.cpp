@@ -7,6 +7,7 @@
 #include <cstring>
 #include <string>
 
+#include "numpy_api.hpp"
 #include "uvms/model/model.hpp"
 
 namespace uvms::python {
@@ -78,22 +79,36 @@ void check_fit(const char* fn, const PyModel& model, const PyData& data) {
 
 nb::object view(double* data, Eigen::Index rows, Eigen::Index cols, nb::handle owner, bool writable,
                 bool vector) {
-  const std::size_t shape[2] = {static_cast<std::size_t>(rows), static_cast<std::size_t>(cols)};
-  const std::int64_t strides[2] = {1, static_cast<std::int64_t>(rows)};  // column-major
-  const std::size_t ndim = vector ? 1 : 2;
-  if (writable) {
-    return nb::ndarray<nb::numpy, double>(data, ndim, shape, owner, vector ? nullptr : strides)
-        .cast();
+  npy_intp dims[2] = {static_cast<npy_intp>(rows), static_cast<npy_intp>(cols)};
+  npy_intp strides[2] = {static_cast<npy_intp>(sizeof(double)),
+                         static_cast<npy_intp>(sizeof(double) * rows)};  // column-major
+  const int flags = NPY_ARRAY_ALIGNED | (writable ? NPY_ARRAY_WRITEABLE : 0);
+  PyObject* a = PyArray_New(&PyArray_Type, vector ? 1 : 2, dims, NPY_DOUBLE, strides, data, 0,
+                            flags, nullptr);
+  if (a == nullptr) throw nb::python_error();
+  Py_INCREF(owner.ptr());
+  if (PyArray_SetBaseObject(reinterpret_cast<PyArrayObject*>(a), owner.ptr()) != 0) {
+    Py_DECREF(a);
+    throw nb::python_error();
   }
-  return nb::ndarray<nb::numpy, const double>(data, ndim, shape, owner, vector ? nullptr : strides)
-      .cast();
+  return nb::steal(a);
 }
 
 Eigen::Map<const Eigen::VectorXd> vector_arg(nb::handle h, const char* fn, const char* name,
                                              Eigen::Index n, const char* size_name, ArgHold& hold) {
   const std::string wanted =
       "a vector of " + std::string(size_name) + " = " + std::to_string(n) + " numbers";
-  // the fast path: a contiguous float64 buffer of the right size, read in place
+  // the fast path: a NumPy float64 vector, contiguous and aligned, read in place (the caller's
+  // argument keeps it alive through the call)
+  if (PyArray_Check(h.ptr())) {
+    PyArrayObject* a = reinterpret_cast<PyArrayObject*>(h.ptr());
+    if (PyArray_TYPE(a) == NPY_DOUBLE && PyArray_NDIM(a) == 1 && PyArray_ISCARRAY_RO(a) &&
+        PyArray_ISNOTSWAPPED(a)) {
+      if (PyArray_DIM(a, 0) != n) bad_argument(fn, name, wanted, h);
+      return Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(PyArray_DATA(a)), n);
+    }
+  }
+  // any other contiguous float64 buffer of the right size, read in place
   if (PyObject_CheckBuffer(h.ptr())) {
     if (PyObject_GetBuffer(h.ptr(), &hold.buffer, PyBUF_ND | PyBUF_FORMAT | PyBUF_C_CONTIGUOUS) ==
         0) {

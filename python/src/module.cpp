@@ -5,6 +5,8 @@
 #include <string>
 
 #include "common.hpp"
+#define UVMS_NUMPY_IMPORT
+#include "numpy_api.hpp"
 #include "uvms/model/error.hpp"
 #include "uvms/version.hpp"
 
@@ -42,6 +44,7 @@ NB_MODULE(_uvms, m) {
   using namespace uvms::python;
   m.doc() = "uvms: underwater vehicle-manipulator simulation and resolved acceleration control";
   m.attr("__version__") = uvms::kVersion;
+  if (_import_array() < 0) throw nb::python_error();  // NumPy's C API table
   register_input_error(m);
   bind_model(m);
   bind_state(m);
