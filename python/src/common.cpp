@@ -96,15 +96,17 @@ nb::object view(double* data, Eigen::Index rows, Eigen::Index cols, nb::handle o
 
 Eigen::Map<const Eigen::VectorXd> vector_arg(nb::handle h, const char* fn, const char* name,
                                              Eigen::Index n, const char* size_name, ArgHold& hold) {
-  const std::string wanted =
-      "a vector of " + std::string(size_name) + " = " + std::to_string(n) + " numbers";
+  // what was wanted, for a message only (not built on the fast paths)
+  const auto wanted = [&] {
+    return "a vector of " + std::string(size_name) + " = " + std::to_string(n) + " numbers";
+  };
   // the fast path: a NumPy float64 vector, contiguous and aligned, read in place (the caller's
   // argument keeps it alive through the call)
   if (PyArray_Check(h.ptr())) {
     PyArrayObject* a = reinterpret_cast<PyArrayObject*>(h.ptr());
     if (PyArray_TYPE(a) == NPY_DOUBLE && PyArray_NDIM(a) == 1 && PyArray_ISCARRAY_RO(a) &&
         PyArray_ISNOTSWAPPED(a)) {
-      if (PyArray_DIM(a, 0) != n) bad_argument(fn, name, wanted, h);
+      if (PyArray_DIM(a, 0) != n) bad_argument(fn, name, wanted(), h);
       return Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(PyArray_DATA(a)), n);
     }
   }
@@ -117,7 +119,7 @@ Eigen::Map<const Eigen::VectorXd> vector_arg(nb::handle h, const char* fn, const
       if (b.ndim == 1 && b.itemsize == 8 && b.format != nullptr &&
           (std::strcmp(b.format, "d") == 0 || std::strcmp(b.format, "<d") == 0 ||
            std::strcmp(b.format, "=d") == 0)) {
-        if (b.shape[0] != n) bad_argument(fn, name, wanted, h);
+        if (b.shape[0] != n) bad_argument(fn, name, wanted(), h);
         return Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(b.buf), n);
       }
     } else {
@@ -127,7 +129,7 @@ Eigen::Map<const Eigen::VectorXd> vector_arg(nb::handle h, const char* fn, const
   // a list or tuple of numbers (not booleans): read one by one
   if (PyList_CheckExact(h.ptr()) || PyTuple_CheckExact(h.ptr())) {
     nb::sequence seq = nb::borrow<nb::sequence>(h);
-    if (static_cast<Eigen::Index>(nb::len(seq)) != n) bad_argument(fn, name, wanted, h);
+    if (static_cast<Eigen::Index>(nb::len(seq)) != n) bad_argument(fn, name, wanted(), h);
     hold.values.resize(n);
     for (Eigen::Index i = 0; i < n; ++i) {
       nb::handle x = seq[static_cast<std::size_t>(i)];
@@ -135,7 +137,7 @@ Eigen::Map<const Eigen::VectorXd> vector_arg(nb::handle h, const char* fn, const
       if (PyBool_Check(x.ptr()) || (v == -1.0 && PyErr_Occurred())) {
         PyErr_Clear();
         bad_argument(fn, name,
-                     wanted + " (element " + std::to_string(i) + " is a " +
+                     wanted() + " (element " + std::to_string(i) + " is a " +
                          nb::cast<std::string>(nb::type_name(x.type())) + ")",
                      h);
       }
@@ -148,7 +150,7 @@ Eigen::Map<const Eigen::VectorXd> vector_arg(nb::handle h, const char* fn, const
   hold.converted = as_float64(h);
   if (!hold.converted.is_valid() || !nb::try_cast(hold.converted, a, false) ||
       static_cast<Eigen::Index>(a.shape(0)) != n) {
-    bad_argument(fn, name, wanted, h);
+    bad_argument(fn, name, wanted(), h);
   }
   return Eigen::Map<const Eigen::VectorXd>(a.data(), n);
 }
