@@ -191,7 +191,7 @@ def run(
             raise error
         status = result.summary["status"]
         raise ControllerError(
-            f"the controller raised at t = {status['t_stop_s']} s: "
+            f"the controller raised at t = {status['t_stop_s']:g} s: "
             f"{type(error).__name__}: {error}; the run up to then is in the error's result",
             result,
         ) from error
