@@ -39,6 +39,11 @@ void add_dynamics(CLI::App& app);
 /// or by SIGINT or SIGTERM (then writing log.partial.csv and summary.partial.json instead).
 void add_run(CLI::App& app);
 
+/// `uvms sweep CAMPAIGN [--jobs N] [--out DIR] [--keep-logs none|all|worst:K] [--quiet]`
+/// (sweep_command.cpp): runs a campaign (docs/campaign_format.md) on N threads into DIR,
+/// resuming what DIR holds; exits 128 + N when stopped by a signal.
+void add_sweep(CLI::App& app);
+
 /// `uvms plot DIR [DIR2 ...] [--format png|pdf|svg] [--out OUTDIR] [--prefix PREFIX]`
 /// (plot_command.cpp): figures like the paper's Figs. 5-9 from one run directory (vehicle, arms,
 /// robot3d), or comparison figures of several runs' errors (comparison_tips, comparison_base),

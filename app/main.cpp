@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   uvms::app::add_model_check(app);
   uvms::app::add_dynamics(app);
   uvms::app::add_run(app);
+  uvms::app::add_sweep(app);
   uvms::app::add_plot(app);
   uvms::app::add_export(app);
 

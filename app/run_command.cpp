@@ -8,7 +8,6 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -17,6 +16,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "stop_signals.hpp"
 #include "uvms/scenario/csv_stream.hpp"
 #include "uvms/scenario/run_files.hpp"
 #include "uvms/scenario/runner.hpp"
@@ -30,43 +30,6 @@ struct RunOptions {
   std::string out;
   std::vector<std::string> overrides;
   bool quiet = false;
-};
-
-// SIGINT and SIGTERM ask the run to stop at its next step; the signal is kept for the exit code
-std::atomic<bool> g_stop{false};
-std::atomic<int> g_signal{0};
-static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
-
-extern "C" void on_stop_signal(int signal) {
-  g_signal.store(signal);
-  g_stop.store(true);
-}
-
-// installs the handlers for the scope of a run, then puts the previous ones back
-class StopSignals {
- public:
-  StopSignals() {
-    struct sigaction action {};
-    action.sa_handler = on_stop_signal;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &old_int_);
-    sigaction(SIGTERM, &action, &old_term_);
-    // past a file-size limit a write fails (and the run with it, leaving the previous files)
-    // instead of the process being killed with its temporary files left behind
-    struct sigaction ignore {};
-    ignore.sa_handler = SIG_IGN;
-    sigaction(SIGXFSZ, &ignore, &old_xfsz_);
-  }
-  ~StopSignals() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-    sigaction(SIGXFSZ, &old_xfsz_, nullptr);
-  }
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-  struct sigaction old_xfsz_ {};
 };
 
 void run(const RunOptions& opt) {

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/app_files.hpp"
 #include "uvms/io/model_io.hpp"
 #include "uvms/io/state_io.hpp"
 #include "uvms/model/error.hpp"
@@ -21,15 +22,6 @@ namespace uvms {
 namespace {
 
 namespace fs = std::filesystem;
-
-// a fresh folder per process and test, as ctest runs tests side by side
-fs::path scratch(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("uvms_text_file_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 // the message of the InputError that `load` throws for `path` ("" and a failure if none)
 std::string error_of(const std::function<void(const std::string&)>& load, const std::string& path) {
@@ -52,7 +44,7 @@ std::vector<std::pair<std::string, std::function<void(const std::string&)>>> loa
 }
 
 TEST(TextFile, FifoIsRefusedWithoutBlocking) {
-  const fs::path dir = scratch("fifo");
+  const fs::path dir = test::make_temp_dir("uvms_text_file_fifo");
   const std::string fifo = (dir / "model.yaml").string();
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   for (const auto& [what, load] : loaders()) {
@@ -63,7 +55,7 @@ TEST(TextFile, FifoIsRefusedWithoutBlocking) {
 }
 
 TEST(TextFile, DevicesAndDirectoriesAreRefused) {
-  const fs::path dir = scratch("dirs");
+  const fs::path dir = test::make_temp_dir("uvms_text_file_dirs");
   for (const auto& [what, load] : loaders()) {
     const std::string zero = error_of(load, "/dev/zero");
     EXPECT_NE(zero.find("is a character device, not a " + what), std::string::npos) << zero;
@@ -74,7 +66,7 @@ TEST(TextFile, DevicesAndDirectoriesAreRefused) {
 }
 
 TEST(TextFile, LargeFilesAreRefusedWithTheLimit) {
-  const fs::path dir = scratch("large");
+  const fs::path dir = test::make_temp_dir("uvms_text_file_large");
   const std::string big = (dir / "big.yaml").string();
   {
     std::ofstream out(big);

@@ -13,24 +13,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "app/app_files.hpp"
+
 namespace uvms {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path scratch(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("uvms_run_files_" + std::to_string(::getpid()) + "_" + name);
-  fs::remove_all(dir);
-  return dir;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
@@ -51,37 +39,38 @@ void previous_run(const fs::path& dir) {
 }
 
 TEST(RunFiles, CommitRenamesBothIntoPlace) {
-  const fs::path dir = scratch("commit");
+  const fs::path dir = test::make_temp_dir("uvms_run_files_commit");
   previous_run(dir);
   {
     RunFiles files(dir.string());
     write(files.log_temp(), "new log\n");
-    EXPECT_EQ(read(dir / "log.csv"), "old log\n");  // nothing replaced while the run goes on
+    EXPECT_EQ(test::read_file(dir / "log.csv"),
+              "old log\n");  // nothing replaced while the run goes on
     files.commit("new summary\n");
   }
-  EXPECT_EQ(read(dir / "log.csv"), "new log\n");
-  EXPECT_EQ(read(dir / "summary.json"), "new summary\n");
+  EXPECT_EQ(test::read_file(dir / "log.csv"), "new log\n");
+  EXPECT_EQ(test::read_file(dir / "summary.json"), "new summary\n");
   EXPECT_EQ(listing(dir), "log.csv summary.json ");
   fs::remove_all(dir);
 }
 
 TEST(RunFiles, APartialRunIsKeptBesideThePreviousOne) {
-  const fs::path dir = scratch("partial");
+  const fs::path dir = test::make_temp_dir("uvms_run_files_partial");
   previous_run(dir);
   {
     RunFiles files(dir.string());
     write(files.log_temp(), "partial log\n");
     files.commit("partial summary\n", true);
   }
-  EXPECT_EQ(read(dir / "log.csv"), "old log\n");
-  EXPECT_EQ(read(dir / "summary.json"), "old summary\n");
-  EXPECT_EQ(read(dir / "log.partial.csv"), "partial log\n");
-  EXPECT_EQ(read(dir / "summary.partial.json"), "partial summary\n");
+  EXPECT_EQ(test::read_file(dir / "log.csv"), "old log\n");
+  EXPECT_EQ(test::read_file(dir / "summary.json"), "old summary\n");
+  EXPECT_EQ(test::read_file(dir / "log.partial.csv"), "partial log\n");
+  EXPECT_EQ(test::read_file(dir / "summary.partial.json"), "partial summary\n");
   fs::remove_all(dir);
 }
 
 TEST(RunFiles, AFailedRunLeavesThePreviousOneAndNoTemporaryFile) {
-  const fs::path dir = scratch("failed");
+  const fs::path dir = test::make_temp_dir("uvms_run_files_failed");
   previous_run(dir);
   // no commit: the run threw
   {
@@ -98,17 +87,18 @@ TEST(RunFiles, AFailedRunLeavesThePreviousOneAndNoTemporaryFile) {
     EXPECT_THROW(files.commit("new summary\n"), std::runtime_error);
     fs::remove(blocker);
   }
-  EXPECT_EQ(read(dir / "log.csv"), "old log\n");
-  EXPECT_EQ(read(dir / "summary.json"), "old summary\n");
+  EXPECT_EQ(test::read_file(dir / "log.csv"), "old log\n");
+  EXPECT_EQ(test::read_file(dir / "summary.json"), "old summary\n");
   EXPECT_EQ(listing(dir), "log.csv summary.json ");
   fs::remove_all(dir);
 }
 
 TEST(RunFiles, AFileInTheWayOfTheFolderIsAnError) {
-  const fs::path dir = scratch("blocked");
+  const fs::path parent = test::make_temp_dir("uvms_run_files_blocked");
+  const fs::path dir = parent / "out";
   write(dir, "a file\n");
   EXPECT_THROW(RunFiles files(dir.string()), std::runtime_error);
-  fs::remove(dir);
+  fs::remove_all(parent);
 }
 
 }  // namespace

@@ -83,7 +83,8 @@ TEST(RunnerStatus, CountsTheControllersEvents) {
   Scenario far = load_scenario("case1", {"duration=2", "controller.type=kinematic",
                                          "trajectory.start=0.5", "trajectory.duration=0.5"});
   far.trajectory.displacement.assign(far.model.narms(), Vec3(100.0, 0.0, 0.0));
-  const RunStatus& st = run_scenario(far).status();
+  const RunLog far_log = run_scenario(far);
+  const RunStatus& st = far_log.status();
   EXPECT_GT(st.ik_unconverged_ticks, 20);  // at least t = 1 to 2
   EXPECT_LT(st.ik_unconverged_ticks, 40);  // not t < 0.5, where the tips hold still
   EXPECT_EQ(st.base_limited_ticks, 0);
