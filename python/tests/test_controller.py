@@ -134,8 +134,12 @@ def test_ctrl_c_stops_a_run_and_keeps_the_partial_result():
     """SIGINT (here from a timer, as _thread.interrupt_main) while C++ runs: the runner stops at
     its next look at Python's signal flag and run() raises KeyboardInterrupt with the result."""
     import _thread
+    import signal
 
-    sc = uvms.load_scenario("case1", {"duration": 4000})  # minutes of computing if not stopped
+    sc = uvms.load_scenario("case1", {"duration": 4000})  # seconds of computing if not stopped
+    # Python's own SIGINT handler, whatever this process inherited (a shell's background job
+    # starts with SIGINT ignored, and interrupt_main then does nothing)
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     timer = threading.Timer(0.3, _thread.interrupt_main)
     timer.start()
     try:
@@ -143,6 +147,7 @@ def test_ctrl_c_stops_a_run_and_keeps_the_partial_result():
             uvms.run(sc)
     finally:
         timer.cancel()
+        signal.signal(signal.SIGINT, previous)
     result = info.value.result
     status = result.summary["status"]
     assert status["outcome"] == "interrupted"
