@@ -156,7 +156,7 @@ std::string row_text(const Sample& sample, const RunSummary& s, bool late_possib
   f.push_back(std::to_string(sample.seed));
   f.push_back(outcome_name(s.status.outcome));
   f.push_back(diverged ? "1" : "0");
-  f.push_back(s.passed() && !diverged ? "1" : "0");
+  f.push_back(s.passed() ? "1" : "0");  // false for a run that did not complete
   f.push_back(number(s.status.t_stop));
   // per band: 1 pass, 0 fail (a diverged run fails every stated band), empty when the band is
   // not stated or its window has no rows (a late window after a short run's end)
@@ -422,7 +422,9 @@ SweepResult run_sweep(const Campaign& c, const SweepOptions& opt) {
   std::atomic<bool> failed{false};
   std::atomic<long> next{0};
   long passed_so_far = 0, done_now = 0;
-  for (const auto& [i, r] : table.rows) passed_so_far += r[5] == "1";
+  // the `passed` column follows index, the factors, seed, outcome and diverged (header())
+  const std::size_t passed_column = 4 + c.factors.size();
+  for (const auto& [i, r] : table.rows) passed_so_far += r[passed_column] == "1";
   const auto start = std::chrono::steady_clock::now();
 
   auto write_row = [&](const std::string& text) {
