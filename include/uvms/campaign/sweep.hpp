@@ -1,12 +1,8 @@
 #pragma once
 /// \file
-/// Running a campaign (docs/campaign_format.md): every run in-process on a pool of threads, each
-/// with its own scenario, plant and controller; one row per run in DIR/runs.csv, appended as
-/// runs finish (one write per row, so that a row is on disk whole or not at all) and sorted by
-/// index when the campaign ends; DIR/campaign.json with the pass rates and their 95 % Wilson
-/// intervals, the metrics' percentiles, the rates per grid level and the worst runs with the
-/// command that repeats each; and the logs of the runs asked for. A second sweep into the same
-/// DIR resumes: it runs only the indices runs.csv does not hold. Results do not depend on the
+/// Running a campaign (docs/campaign_format.md) in-process: every run not yet in the folder
+/// (uvms/campaign/campaign_folder.hpp) on a pool of threads, each run with its own scenario,
+/// plant and controller, each finished run appended to the folder. Results do not depend on the
 /// number of threads or the order in which runs finish.
 
 #include <atomic>
@@ -15,6 +11,7 @@
 #include <vector>
 
 #include "uvms/campaign/campaign.hpp"
+#include "uvms/campaign/campaign_folder.hpp"
 
 namespace uvms {
 
@@ -53,9 +50,5 @@ struct SweepResult {
 /// holds another campaign's runs (a different plan), std::runtime_error naming the file for a
 /// write that fails (what was written before stays whole).
 SweepResult run_sweep(const Campaign& campaign, const SweepOptions& options);
-
-/// The Wilson score interval of k successes in n trials at 95 % (z = 1.959964): [lo, hi]; [0, 1]
-/// for n = 0.
-std::pair<double, double> wilson_interval(long k, long n);
 
 }  // namespace uvms
