@@ -1,8 +1,11 @@
-// `uvms sweep CAMPAIGN [--jobs N] [--out DIR] [--keep-logs none|all|worst:K] [--quiet]`: runs a
-// campaign (docs/campaign_format.md) on N threads into DIR (runs.csv, campaign.json, logs/),
-// resuming what DIR holds. A progress line on a terminal: runs done, the pass rate so far and
-// the time left. Exit code 0 when every run is in runs.csv, 128 + N when SIGINT or SIGTERM
-// stopped it (the finished rows kept; run it again to go on), 2 for a bad campaign file.
+// `uvms sweep CAMPAIGN [--jobs N | --dask ADDRESS [--chunk N]] [--out DIR]
+// [--keep-logs none|all|worst:K] [--quiet]`: runs a campaign (docs/campaign_format.md) on N
+// threads into DIR (runs.csv, campaign.json, logs/), resuming what DIR holds. A progress line on
+// a terminal: runs done, the pass rate so far and the time left. Exit code 0 when every run is in
+// runs.csv, 128 + N when SIGINT or SIGTERM stopped it (the finished rows kept; run it again to go
+// on), 2 for a bad campaign file. With --dask, the campaign file is checked here and then handed
+// to the Python package (python -m uvms.campaign), whose client sends the runs to the Dask
+// scheduler at ADDRESS: the same folder, the same exit codes.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -12,6 +15,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "process.hpp"
 #include "stop_signals.hpp"
 #include "uvms/campaign/campaign.hpp"
 #include "uvms/campaign/sweep.hpp"
@@ -26,7 +30,30 @@ struct SweepArgs {
   int jobs = 0;
   std::string keep_logs = "none";
   bool quiet = false;
+  std::string dask;  // a scheduler's address
+  int chunk = 0;     // runs per Dask task; 0: the package's default
 };
+
+constexpr const char* kDaskImport = "import uvms.campaign, distributed";
+
+// replaces this process with `python -m uvms.campaign ...` for a Dask scheduler
+[[noreturn]] void sweep_on_dask(const SweepArgs& args) {
+  std::string tried;
+  const std::string python = find_python({"python3"}, kDaskImport, tried);
+  if (python.empty()) {
+    throw std::runtime_error(
+        "uvms sweep --dask needs a Python with the package uvms and Dask's distributed "
+        "(`pip install '.[dask]'`, docs/python.md); set UVMS_PYTHON to it (tried " +
+        tried + ")");
+  }
+  std::vector<std::string> argv = {python,   "-m",      "uvms.campaign", args.campaign,
+                                   "--dask", args.dask, "--keep-logs",   args.keep_logs};
+  if (!args.out.empty()) argv.insert(argv.end(), {"--out", args.out});
+  if (args.chunk > 0) argv.insert(argv.end(), {"--chunk", std::to_string(args.chunk)});
+  if (args.quiet) argv.emplace_back("--quiet");
+  std::cout.flush();
+  exec_process(argv);
+}
 
 SweepOptions::KeepLogs keep_mode(const std::string& text, int& worst) {
   if (text == "none") return SweepOptions::KeepLogs::kNone;
@@ -45,7 +72,17 @@ void sweep(const SweepArgs& args) {
   SweepOptions opt;
   opt.keep_logs = keep_mode(args.keep_logs, opt.keep_worst);
   if (args.jobs < 0) throw InputError("--jobs", 0, "", "must be >= 0 (0: every core)");
+  if (args.chunk < 0) throw InputError("--chunk", 0, "", "must be >= 1");
+  if (args.dask.empty() && args.chunk > 0) {
+    throw InputError("--chunk", 0, "", "is the runs per Dask task: give it with --dask");
+  }
+  if (!args.dask.empty() && args.jobs > 0) {
+    throw InputError("--jobs", 0, "",
+                     "is this machine's threads; with --dask the cluster's workers run the runs "
+                     "(--chunk sets the runs per task)");
+  }
   const Campaign campaign = load_campaign(args.campaign);
+  if (!args.dask.empty()) sweep_on_dask(args);
   opt.out = args.out.empty() ? "runs/" + campaign.name : args.out;
   opt.jobs = args.jobs;
   opt.stop = &g_stop;
@@ -88,6 +125,11 @@ void add_sweep(CLI::App& app) {
   cmd->add_option("--jobs", args->jobs, "Threads (default 0: every core)");
   cmd->add_option("--keep-logs", args->keep_logs,
                   "Runs whose log.csv is kept: none, all or worst:K (default none)");
+  cmd->add_option("--dask", args->dask,
+                  "A Dask scheduler's address (tcp://host:8786): the runs go to its workers, "
+                  "through the Python package uvms (docs/campaign_format.md)");
+  cmd->add_option("--chunk", args->chunk,
+                  "Runs per Dask task (default: about eight tasks per worker, at most 100 runs)");
   cmd->add_flag("--quiet", args->quiet, "No progress on standard error");
   cmd->callback([args]() { sweep(*args); });
 }

@@ -104,5 +104,6 @@ void bind_algorithms(nb::module_& m);
 void bind_simulation(nb::module_& m);
 void bind_control(nb::module_& m);
 void bind_scenario(nb::module_& m);
+void bind_campaign(nb::module_& m);
 
 }  // namespace uvms::python

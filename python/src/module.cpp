@@ -52,4 +52,5 @@ NB_MODULE(_uvms, m) {
   bind_simulation(m);
   bind_control(m);
   bind_scenario(m);
+  bind_campaign(m);
 }

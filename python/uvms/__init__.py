@@ -296,3 +296,12 @@ def _column(self: RunResult, name: str) -> np.ndarray:
 RunResult.log = property(_log)
 RunResult.dataframe = _dataframe
 RunResult.__getitem__ = _column
+
+
+def __getattr__(name: str) -> Any:
+    """uvms.campaign, imported when first used (so that `python -m uvms.campaign` runs it once)."""
+    if name == "campaign":
+        import importlib
+
+        return importlib.import_module(".campaign", __name__)
+    raise AttributeError(f"module 'uvms' has no attribute {name!r}")

@@ -198,6 +198,8 @@ std::string campaign_statistics(const Campaign& c, const RunsTable& t, int worst
       for (int b = 0; b < bins; ++b) {
         double a = lo + (hi - lo) * b / bins, z = lo + (hi - lo) * (b + 1) / bins;
         if (log) a = std::exp(a), z = std::exp(z);
+        if (b == 0) a = factor.lo;  // the bounds as given, not through exp(log(·))
+        if (b == bins - 1) z = factor.hi;
         json e = {{"bin", {a, z}}};
         e.update(rates(tallies[static_cast<std::size_t>(b)]));
         entries.push_back(e);

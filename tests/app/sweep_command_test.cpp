@@ -77,6 +77,24 @@ TEST_F(SweepCommand, ABadCampaignIsExitTwoNamingTheLine) {
   EXPECT_EQ(sweep(shell_quote(c.string()) + " --keep-logs best").exit_code, 2);
 }
 
+// --dask hands the campaign to the Python package (python/tests/test_campaign.py runs it on a
+// cluster); what does not go with it is refused here, and a bad file before Python is looked for
+TEST_F(SweepCommand, DaskArgumentsAreCheckedBeforeThePythonPackageIsCalled) {
+  const fs::path c = campaign(kTwelveRuns);
+  const test::RunResult chunk = sweep(shell_quote(c.string()) + " --chunk 4");
+  EXPECT_EQ(chunk.exit_code, 2);
+  EXPECT_NE(chunk.err.find("--chunk: is the runs per Dask task: give it with --dask"),
+            std::string::npos)
+      << chunk.err;
+  const test::RunResult jobs = sweep(shell_quote(c.string()) + " --jobs 2 --dask tcp://x:1");
+  EXPECT_EQ(jobs.exit_code, 2);
+  EXPECT_NE(jobs.err.find("--jobs: is this machine's threads"), std::string::npos) << jobs.err;
+  const fs::path bad = campaign("scenario: case1\nruns: 3\nfactors:\n  nope: [1, 2]\n");
+  const test::RunResult refused = sweep(shell_quote(bad.string()) + " --dask tcp://x:1");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("c.yaml:4"), std::string::npos) << refused.err;
+}
+
 TEST_F(SweepCommand, SigintStopsWithTheRowsKeptAndTheSameCommandGoesOn) {
   // 1000 runs of 2 s on one thread, a few seconds: signalled once rows appear
   const fs::path c =
