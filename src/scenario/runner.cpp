@@ -152,8 +152,12 @@ RunLog run_scenario(const Scenario& sc, Controller& controller, const ProgressFn
   RunStatus status;
   Data truth(plant.model());  // the true tips, for the log
 
-  ControlCommand pending;  // computed, waiting for the computation delay to pass
-  long apply_at = -1;
+  // the commands computed and waiting for the computation delay to pass, oldest first: a ring
+  // of as many as can be in flight (delay / T + 1), each slot sized by its first command
+  const std::size_t in_flight = static_cast<std::size_t>(delay_steps / steps_per_tick) + 1;
+  std::vector<ControlCommand> pending(in_flight);
+  std::vector<long> due(in_flight, -1);  // the step at which each falls due
+  std::size_t oldest = 0, waiting = 0;
   // per joint: the fraction of the steps since the last tick in which its servo was clamped
   // (a saturation right after a command change lasts a few ms: a tick-sampled flag misses it)
   Eigen::VectorXd joint_clamped = Eigen::VectorXd::Zero(sc.model.njoints());
@@ -161,7 +165,11 @@ RunLog run_scenario(const Scenario& sc, Controller& controller, const ProgressFn
   for (long n = 0; n <= nsteps; ++n) {
     const double t = static_cast<double>(n) * h;
     // a delayed command falls due
-    if (n == apply_at) apply(plant, pending);
+    if (waiting > 0 && due[oldest] == n) {
+      apply(plant, pending[oldest]);
+      oldest = (oldest + 1) % in_flight;
+      --waiting;
+    }
     // controller tick: read the sensors, compute the command, record the true state
     if (n % steps_per_tick == 0) {
       const int k = static_cast<int>(n / steps_per_tick);
@@ -187,8 +195,10 @@ RunLog run_scenario(const Scenario& sc, Controller& controller, const ProgressFn
       if (delay_steps == 0) {
         apply(plant, cmd);
       } else {
-        pending = cmd;
-        apply_at = n + delay_steps;
+        const std::size_t slot = (oldest + waiting) % in_flight;
+        pending[slot] = cmd;
+        due[slot] = n + delay_steps;
+        ++waiting;
       }
       forward_kinematics(plant.model(), truth, plant.state());
       record(log, t, plant, truth, trajectory, sc, cmd, joint_clamped);

@@ -521,9 +521,11 @@ void check_timing(const Reader& r, const Field& root, const Scenario& s,
                " tracker samples in flight: latency x rate must be below it, got " +
                format_number(s.sensors.tracker_latency * rate));
   }
-  if (s.controller.delay > T) {
-    r.fail(at(r, controller, "delay"), "must be within [0, period] = [0, " + format_number(T) +
-                                           "] s, got " + format_number(s.controller.delay));
+  if (s.controller.delay > kMaxDelayPeriods * T) {
+    r.fail(at(r, controller, "delay"), "must be within [0, " + format_number(kMaxDelayPeriods) +
+                                           " periods] = [0, " +
+                                           format_number(kMaxDelayPeriods * T) + "] s, got " +
+                                           format_number(s.controller.delay));
   }
 }
 

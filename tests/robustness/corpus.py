@@ -568,7 +568,7 @@ def build_cases():
         ("controller_type_list", "type: rac", "type: [rac]", True, "controller.type"),
         ("period_zero", "period: 0.05", "period: 0", True, "controller.period"),
         ("period_not_multiple", "period: 0.05", "period: 0.051", True, "controller.period"),
-        ("delay_above_period", "delay: 0.0", "delay: 1.0", True, "controller.delay"),
+        ("delay_above_ten_periods", "delay: 0.0", "delay: 1.0", True, "controller.delay"),
         ("gamma_short", "gamma:  [0.025,", "gamma:  [", True, "controller.rac.gamma"),
         ("gamma_one", "gamma:  [0.025,", "gamma:  [1.0,", True, "controller.rac.gamma"),
         ("gamma_nan", "gamma:  [0.025,", "gamma:  [.nan,", True, "controller.rac.gamma"),

@@ -621,11 +621,12 @@ TEST(ScenarioError, StepLongerThanThePeriod) {
                          "must not be shorter than the integration step"));
 }
 
-TEST(ScenarioError, DelayOutsideThePeriod) {
-  EXPECT_TRUE(fails_with(edit("delay: 0.0", "delay: 0.06"), "controller.delay",
-                         "must be within [0, period] = [0, 0.05] s, got 0.06"));
+TEST(ScenarioError, DelayOutsideItsRange) {
+  EXPECT_TRUE(fails_with(edit("delay: 0.0", "delay: 0.51"), "controller.delay",
+                         "must be within [0, 10 periods] = [0, 0.5] s, got 0.51"));
   EXPECT_TRUE(fails_with(edit("delay: 0.0", "delay: -0.01"), "controller.delay", "must be >= 0"));
   EXPECT_NO_THROW(parse_scenario(edit("delay: 0.0", "delay: 0.05").text, "ok"));
+  EXPECT_NO_THROW(parse_scenario(edit("delay: 0.0", "delay: 0.5").text, "ok"));
 }
 
 TEST(ScenarioError, NegativeNoiseOrSensorSettings) {

@@ -37,6 +37,9 @@ inline constexpr double kMaxStepsPerRun = 1e8;
 inline constexpr double kMaxTicksPerRun = 1e7;
 /// The most vehicle-tracker samples that may fall in one integration step (rate × step).
 inline constexpr double kMaxTrackerSamplesPerStep = 100.0;
+/// The longest computation delay, in controller periods: the commands of as many ticks may be
+/// in flight at once.
+inline constexpr double kMaxDelayPeriods = 10.0;
 /// The most tracker samples that may wait out the tracker's latency at once (latency × rate).
 inline constexpr double kMaxTrackerSamplesInFlight = 1e6;
 
