@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <string>
 
 #include "../io/text_file.hpp"
@@ -224,11 +225,13 @@ Campaign parse_campaign(const std::string& text, const std::string& source,
     c.latin_hypercube = r.read_choice(*s, {"random", "latin_hypercube"}) == 1;
   }
 
-  const Field factors = r.child(top, "factors");
-  if (!factors.node->is_map()) r.fail(factors, "expected a map of scenario keys to factors");
+  // no factors: the base scenario over seeds alone
   double total = static_cast<double>(c.replicates);
-  for (const auto& [k, v] : factors.node->entries()) {
-    const Field f{&v, "factors." + k.text(), detail::line_of(v, detail::line_of(k, factors.line))};
+  const std::optional<Field> given = r.find(top, "factors");
+  if (given && !given->node->is_map()) r.fail(*given, "expected a map of scenario keys to factors");
+  static const std::vector<std::pair<detail::YamlNode, detail::YamlNode>> kNone;
+  for (const auto& [k, v] : given ? given->node->entries() : kNone) {
+    const Field f{&v, "factors." + k.text(), detail::line_of(v, detail::line_of(k, given->line))};
     Factor factor = read_factor(r, f);
     if (factor.key == "seed") r.fail(f, "the seed is the campaign's (runs or seeds), not a factor");
     if (factor.kind == Factor::Kind::kGrid) {

@@ -42,6 +42,17 @@ factors:
   EXPECT_EQ(seen.size(), 18u);
 }
 
+TEST(Campaign, WithoutFactorsItIsTheBaseScenarioOverSeeds) {
+  const Campaign c =
+      parse("scenario: case2\noverrides: {controller.type: kinematic}\nseeds: [1, 4]\n");
+  EXPECT_TRUE(c.factors.empty());
+  ASSERT_EQ(c.runs(), 4);
+  const Sample s = campaign_sample(c, 3);
+  EXPECT_TRUE(s.values.empty());
+  EXPECT_EQ(s.overrides, (std::vector<std::string>{"controller.type=kinematic", "seed=4"}));
+  EXPECT_EQ(parse("scenario: case2\nseeds: [1, 4]\nfactors: {}\n").runs(), 4);
+}
+
 TEST(Campaign, DistributionsStayInBoundsAndFollowTheirLaws) {
   const Campaign c = parse(R"(scenario: case1
 runs: 4000

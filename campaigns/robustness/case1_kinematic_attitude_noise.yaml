@@ -1,0 +1,8 @@
+# docs/robustness.md: case1 under the kinematic baseline against the tracker's attitude noise
+# σ (rad), 100 seeds per level: whether noise is what makes it fail.
+name: case1_kinematic_attitude_noise
+scenario: case1
+overrides: {controller.type: kinematic}
+seeds: [1, 100]
+factors:
+  sensors.attitude_noise: [0, 0.0002, 0.0005, 0.001, 0.002]

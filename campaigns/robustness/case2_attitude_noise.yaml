@@ -1,0 +1,7 @@
+# docs/robustness.md: case2 under RAC against the tracker's attitude noise σ (rad; default
+# 0.0005), 200 seeds per level.
+name: case2_attitude_noise
+scenario: case2
+seeds: [1, 200]
+factors:
+  sensors.attitude_noise: [0.0002, 0.0005, 0.001, 0.0015, 0.002, 0.003]
