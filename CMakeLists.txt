@@ -126,15 +126,18 @@ if(UVMS_BUILD_APP)
   target_link_libraries(uvms_app PRIVATE uvms::uvms CLI11::CLI11 nlohmann_json::nlohmann_json)
   target_compile_options(uvms_app PRIVATE -Wall -Wextra -Wpedantic)
   # `uvms plot` finds the script in this source tree when it is not installed, wherever the build
-  # directory is (after $UVMS_PLOT_SCRIPT and <bin>/../share/uvms/uvms_plot.py)
+  # directory is (after $UVMS_PLOT_SCRIPT and <bin>/../share/uvms/uvms_plot.py), and
+  # uvms_campaign_plot.py beside it
   set_property(SOURCE ${PROJECT_SOURCE_DIR}/app/plot_command.cpp APPEND PROPERTY COMPILE_DEFINITIONS
     UVMS_SOURCE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/uvms_plot.py")
   if(UVMS_STATIC_APP)
     target_link_options(uvms_app PRIVATE -static)
   endif()
   install(TARGETS uvms_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-  # `uvms plot` runs this script, found at <bin>/../share/uvms/uvms_plot.py
-  install(PROGRAMS scripts/uvms_plot.py DESTINATION ${CMAKE_INSTALL_DATADIR}/uvms)
+  # `uvms plot` runs these scripts, found at <bin>/../share/uvms/uvms_plot.py; the campaign
+  # figures' script is taken from beside it
+  install(PROGRAMS scripts/uvms_plot.py scripts/uvms_campaign_plot.py
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/uvms)
 endif()
 
 # ---- Python module ----------------------------------------------------------------------------

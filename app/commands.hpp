@@ -47,9 +47,13 @@ void add_sweep(CLI::App& app);
 /// `uvms plot DIR [DIR2 ...] [--format png|pdf|svg] [--out OUTDIR] [--prefix PREFIX]`
 /// (plot_command.cpp): figures like the paper's Figs. 5-9 from one run directory (vehicle, arms,
 /// robot3d), or comparison figures of several runs' errors (comparison_tips, comparison_base),
-/// drawn by scripts/uvms_plot.py with matplotlib. Throws InputError for a missing or malformed
-/// run directory, log.csv or summary.json, std::runtime_error when no Python with matplotlib or
-/// no plot script is found, or the script fails.
+/// drawn by scripts/uvms_plot.py with matplotlib; from one campaign folder of `uvms sweep`, its
+/// pass rates against each factor, the distribution of each band's metric and a pass-rate map
+/// per pair of grid factors (campaign_pass_rates, campaign_metrics, campaign_map_<i>), drawn by
+/// scripts/uvms_campaign_plot.py. Throws InputError for a missing or malformed run directory,
+/// log.csv, summary.json, campaign.json, plan.json or runs.csv, or a campaign folder given with
+/// other directories; std::runtime_error when no Python with matplotlib or no plot script is
+/// found, or the script fails.
 void add_plot(CLI::App& app);
 
 /// `uvms export mjcf MODEL [-o FILE] [--fluid] [--no-gravity] [--timestep H]`

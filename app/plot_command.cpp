@@ -3,9 +3,11 @@
 // run's log.csv and summary.json, loads the run's model, computes the robot's geometry in Σ_I at
 // the first and the last logged tick by forward kinematics, and hands it all to
 // scripts/uvms_plot.py (matplotlib) as one small JSON file; the script knows no kinematics.
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
+// A campaign folder of `uvms sweep` (campaign.json and plan.json in DIR) is plotted alone: this
+// side checks campaign.json, plan.json and runs.csv, and scripts/uvms_campaign_plot.py, found
+// beside uvms_plot.py, draws the pass rates against each factor, the distribution of each band's
+// metric and a map per pair of grid factors from them; every rate and Wilson interval it draws is
+// campaign.json's (src/campaign/statistics.cpp), the script computes none.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -30,6 +32,7 @@
 
 #include "commands.hpp"
 #include "json_output.hpp"
+#include "process.hpp"
 #include "uvms/io/model_io.hpp"
 #include "uvms/kinematics/kinematics.hpp"
 #include "uvms/math/rotation.hpp"
@@ -38,8 +41,6 @@
 #include "uvms/model/state.hpp"
 #include "uvms/scenario/run_log.hpp"
 
-extern char** environ;
-
 namespace uvms::app {
 namespace {
 
@@ -47,7 +48,7 @@ namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 
 // the longest prefix: a file name has at most 255 bytes (NAME_MAX), the longest figure name
-// (comparison_tips.png) and its temporary name's additions take fewer than 55
+// (campaign_pass_rates.png) and its temporary name's additions take fewer than 55
 constexpr std::size_t kMaxPrefixBytes = 200;
 
 constexpr const char* kNoMatplotlib =
@@ -170,9 +171,10 @@ void read_log(Run& run) {
   if (run.rows == 0) throw InputError(run.log_path, 0, "", "no data rows after the header");
 }
 
-// summary.json as JSON; a syntax error is reported at its line, with a word on NaN and Infinity,
-// which JSON does not have (`uvms run` writes null for a non-finite number)
-json parse_summary(const std::string& path) {
+// summary.json (or campaign.json, plan.json) as JSON; a syntax error is reported at its line,
+// with a word on NaN and Infinity, which JSON does not have (`uvms run` and `uvms sweep` write
+// null for a non-finite number)
+json parse_json(const std::string& path) {
   const std::string text = read_text(path);
   try {
     return json::parse(text);
@@ -189,8 +191,8 @@ json parse_summary(const std::string& path) {
                             rest.starts_with("Infinity") || rest.starts_with("inf");
     throw InputError(path, line, "",
                      "not valid JSON (column " + std::to_string(column) + ")" +
-                         (non_finite ? ": JSON has no NaN or Infinity (`uvms run` writes null "
-                                       "for a non-finite number)"
+                         (non_finite ? ": JSON has no NaN or Infinity (uvms writes null for a "
+                                       "non-finite number)"
                                      : ""));
   } catch (const json::exception&) {
     // e.g. a number beyond a double's range: nlohmann gives no position
@@ -217,7 +219,7 @@ Run read_run(const std::string& dir) {
     }
   }
   read_log(run);
-  run.summary = parse_summary(run.summary_path);
+  run.summary = parse_json(run.summary_path);
   if (!run.summary.is_object()) {
     throw InputError(run.summary_path, 0, "", "not a JSON object (written by `uvms run`?)");
   }
@@ -466,41 +468,13 @@ json describe_run(const Run& run) {
           {"geometry", {{"box_edges_m", json_vector(model.bodies[0].box)}, {"frames", frames}}}};
 }
 
-// runs argv (argv[0] looked up on PATH if it has no '/'); stdout and stderr go to /dev/null when
-// `quiet`; returns the exit code, or -1 if it could not be started or did not exit normally
-int run_process(const std::vector<std::string>& args, bool quiet) {
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  if (quiet) {
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  }
-  pid_t pid = 0;
-  const int err = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (err != 0) return -1;
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return -1;
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 // the first of $UVMS_PYTHON, /usr/bin/python3, python3 (PATH) that imports matplotlib
 std::string find_python() {
-  std::vector<std::string> candidates;
-  if (const char* env = std::getenv("UVMS_PYTHON"); env && *env) candidates.emplace_back(env);
-  candidates.emplace_back("/usr/bin/python3");
-  candidates.emplace_back("python3");
   std::string tried;
-  for (const std::string& python : candidates) {
-    if (run_process({python, "-c", "import matplotlib"}, true) == 0) return python;
-    tried += (tried.empty() ? "" : ", ") + python;
-  }
-  throw std::runtime_error(std::string(kNoMatplotlib) + "; tried " + tried);
+  const std::string python =
+      app::find_python({"/usr/bin/python3", "python3"}, "import matplotlib", tried);
+  if (python.empty()) throw std::runtime_error(std::string(kNoMatplotlib) + "; tried " + tried);
+  return python;
 }
 
 // the plot script: $UVMS_PLOT_SCRIPT if set (it must exist: no other script is taken in its
@@ -528,6 +502,380 @@ std::string find_script() {
   }
   throw std::runtime_error("cannot find the plot script uvms_plot.py; tried " + tried +
                            " (set UVMS_PLOT_SCRIPT to its path)");
+}
+
+// ---- a campaign folder of `uvms sweep` ------------------------------------------------------
+
+constexpr const char* kCampaignScript = "uvms_campaign_plot.py";
+
+// a directory holding campaign.json or plan.json is a campaign folder (a run directory holds
+// log.csv and summary.json, never these)
+bool is_campaign_folder(const std::string& dir) {
+  std::error_code ec;
+  const fs::path d(dir);
+  return fs::is_directory(d, ec) &&
+         (fs::exists(d / "campaign.json", ec) || fs::exists(d / "plan.json", ec));
+}
+
+// campaign.json's structure as `uvms sweep` writes it (src/campaign/statistics.cpp, keys in
+// docs/campaign_format.md): every value the figures draw is there, of its type and in its range,
+// so that the script only draws. Each failure names the file and the key.
+class CampaignJsonCheck {
+ public:
+  explicit CampaignJsonCheck(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw InputError(file_, 0, key, what + " (not the campaign.json of `uvms sweep`?)");
+  }
+
+  // obj[name], where obj is at `key`
+  const json& at(const json& obj, const std::string& key, const std::string& name) const {
+    const std::string where = key.empty() ? name : key + "." + name;
+    if (!obj.is_object()) fail(key, std::string("expected an object, got ") + obj.type_name());
+    const auto it = obj.find(name);
+    if (it == obj.end()) fail(where, "missing");
+    return *it;
+  }
+  const json& object(const json& v, const std::string& key) const {
+    if (!v.is_object()) fail(key, std::string("expected an object, got ") + v.type_name());
+    return v;
+  }
+  const json& array(const json& v, const std::string& key) const {
+    if (!v.is_array()) fail(key, std::string("expected an array, got ") + v.type_name());
+    return v;
+  }
+  std::string string(const json& v, const std::string& key) const {
+    if (!v.is_string()) fail(key, std::string("expected a string, got ") + v.type_name());
+    return v.get<std::string>();
+  }
+  double number(const json& v, const std::string& key) const {
+    if (!v.is_number() || !std::isfinite(v.get<double>())) {
+      fail(key, std::string("expected a finite number, got ") +
+                    (v.is_number() ? "a number beyond a double's range" : v.type_name()));
+    }
+    return v.get<double>();
+  }
+  long count(const json& v, const std::string& key) const {
+    if (!v.is_number_integer() || v.get<long>() < 0) {
+      fail(key, std::string("expected a count (an integer >= 0), got ") +
+                    (v.is_number() ? v.dump() : v.type_name()));
+    }
+    return v.get<long>();
+  }
+  // [lo, hi] with lo < hi (and lo > 0 if `positive`)
+  std::pair<double, double> interval(const json& v, const std::string& key, bool positive) const {
+    if (!v.is_array() || v.size() != 2) fail(key, "expected [lo, hi]");
+    const double lo = number(v[0], key + "[0]"), hi = number(v[1], key + "[1]");
+    if (!(lo < hi)) fail(key, "expected lo < hi, got [" + v[0].dump() + ", " + v[1].dump() + "]");
+    if (positive && lo <= 0.0) fail(key, "expected lo > 0 (log-uniform), got " + v[0].dump());
+    return {lo, hi};
+  }
+  // a pass rate: passed ≤ runs, rate in [0, 1] within its Wilson interval [lo, hi] ⊂ [0, 1]
+  void rate(const json& r, const std::string& key) const {
+    const long passed = count(at(r, key, "passed"), key + ".passed");
+    const long runs = count(at(r, key, "runs"), key + ".runs");
+    if (passed > runs) {
+      fail(key, "passed " + std::to_string(passed) + " of " + std::to_string(runs));
+    }
+    const double p = number(at(r, key, "rate"), key + ".rate");
+    const json& w = at(r, key, "wilson95");
+    if (!w.is_array() || w.size() != 2) fail(key + ".wilson95", "expected [lo, hi]");
+    const double lo = number(w[0], key + ".wilson95[0]"), hi = number(w[1], key + ".wilson95[1]");
+    constexpr double kSlack = 1e-12;  // rounding in the interval's formula
+    if (!(0.0 <= lo && lo <= p + kSlack && p <= hi + kSlack && hi <= 1.0)) {
+      fail(key, "expected 0 <= wilson95[0] <= rate <= wilson95[1] <= 1, got rate " +
+                    json(p).dump() + " and wilson95 " + w.dump());
+    }
+  }
+  // {all_bands: rate, bands: {<band>: rate}} with every band of `bands`
+  void rates(const json& e, const std::string& key, const json& bands) const {
+    rate(at(e, key, "all_bands"), key + ".all_bands");
+    const json& per_band = object(at(e, key, "bands"), key + ".bands");
+    for (const auto& [name, band] : bands.items()) {
+      rate(at(per_band, key + ".bands", name), key + ".bands." + name);
+    }
+  }
+
+ private:
+  std::string file_;
+};
+
+// the checks of campaign.json (CampaignJsonCheck), the factors' entries against their levels and
+// bounds, the maps' cells against their factors' levels
+void check_campaign_json(const json& j, const std::string& path) {
+  const CampaignJsonCheck c(path);
+  c.object(j, "");
+  c.string(c.at(j, "", "name"), "name");
+  c.count(c.at(j, "", "runs"), "runs");
+  c.count(c.at(j, "", "runs_done"), "runs_done");
+  if (!c.at(j, "", "complete").is_boolean()) c.fail("complete", "expected true or false");
+  c.rate(c.at(j, "", "all_bands"), "all_bands");
+  c.count(c.at(j, "", "diverged"), "diverged");
+  const json& bands = c.object(c.at(j, "", "bands"), "bands");
+  for (const auto& [name, band] : bands.items()) {
+    const std::string key = "bands." + name;
+    c.rate(band, key);
+    if (c.number(c.at(band, key, "band"), key + ".band") < 0.0) {
+      c.fail(key + ".band", "a stated band is >= 0");
+    }
+    if (c.string(c.at(band, key, "metric"), key + ".metric").empty()) {
+      c.fail(key + ".metric", "empty");
+    }
+  }
+
+  const json& factors = c.array(c.at(j, "", "factors"), "factors");
+  const json& by_factor = c.object(c.at(j, "", "by_factor"), "by_factor");
+  std::map<std::string, std::size_t> grid_levels;  // a grid factor's key: its level count
+  for (std::size_t f = 0; f < factors.size(); ++f) {
+    const std::string key = "factors[" + std::to_string(f) + "]";
+    const std::string name = c.string(c.at(factors[f], key, "key"), key + ".key");
+    const std::string kind = c.string(c.at(factors[f], key, "kind"), key + ".kind");
+    const std::string entries_key = "by_factor." + name;
+    const json& entries = c.array(c.at(by_factor, "by_factor", name), entries_key);
+    if (kind == "grid") {
+      const json& levels = c.array(c.at(factors[f], key, "levels"), key + ".levels");
+      if (levels.empty()) c.fail(key + ".levels", "a grid has at least one level");
+      if (entries.size() != levels.size()) {
+        c.fail(entries_key, std::to_string(entries.size()) + " entries for " +
+                                std::to_string(levels.size()) + " levels");
+      }
+      for (std::size_t i = 0; i < levels.size(); ++i) {
+        const std::string level_key = key + ".levels[" + std::to_string(i) + "]";
+        const std::string entry_key = entries_key + "[" + std::to_string(i) + "]";
+        if (c.string(c.at(entries[i], entry_key, "level"), entry_key + ".level") !=
+            c.string(levels[i], level_key)) {
+          c.fail(entry_key + ".level", "is not " + level_key + " (" + levels[i].dump() + ")");
+        }
+        c.rates(entries[i], entry_key, bands);
+      }
+      grid_levels[name] = levels.size();
+    } else if (kind == "uniform" || kind == "normal" || kind == "log_uniform") {
+      const bool log = kind == "log_uniform";
+      c.interval(c.at(factors[f], key, "bounds"), key + ".bounds", log);
+      if (entries.empty()) c.fail(entries_key, "no bins");
+      for (std::size_t i = 0; i < entries.size(); ++i) {
+        const std::string entry_key = entries_key + "[" + std::to_string(i) + "]";
+        c.interval(c.at(entries[i], entry_key, "bin"), entry_key + ".bin", log);
+        c.rates(entries[i], entry_key, bands);
+      }
+    } else {
+      c.fail(key + ".kind", "'" + kind.substr(0, 40) +
+                                "' is not a factor kind (grid, uniform, normal, log_uniform)");
+    }
+  }
+
+  const json& maps = c.array(c.at(j, "", "grid_maps"), "grid_maps");
+  for (std::size_t m = 0; m < maps.size(); ++m) {
+    const std::string key = "grid_maps[" + std::to_string(m) + "]";
+    const json& pair = c.array(c.at(maps[m], key, "factors"), key + ".factors");
+    if (pair.size() != 2) c.fail(key + ".factors", "expected two factor keys");
+    std::size_t size[2] = {0, 0};
+    for (int i = 0; i < 2; ++i) {
+      const std::string name = c.string(pair[i], key + ".factors[" + std::to_string(i) + "]");
+      const auto it = grid_levels.find(name);
+      if (it == grid_levels.end()) c.fail(key + ".factors", "'" + name + "' is not a grid factor");
+      size[i] = it->second;
+    }
+    const json& cells = c.array(c.at(maps[m], key, "cells"), key + ".cells");
+    if (cells.size() != size[0])
+      c.fail(key + ".cells", "expected a row per level of " + pair[0].dump());
+    for (std::size_t a = 0; a < cells.size(); ++a) {
+      const std::string row_key = key + ".cells[" + std::to_string(a) + "]";
+      if (!cells[a].is_array() || cells[a].size() != size[1]) {
+        c.fail(row_key, "expected a cell per level of " + pair[1].dump());
+      }
+      for (std::size_t b = 0; b < size[1]; ++b) {
+        c.rates(cells[a][b], row_key + "[" + std::to_string(b) + "]", bands);
+      }
+    }
+  }
+}
+
+// splits a line of runs.csv into its fields, as `uvms sweep` writes them (src/campaign/csv.cpp:
+// a field with a comma or a quote is quoted, a quote doubled)
+std::vector<std::string> split_csv_fields(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char ch = line[i];
+    if (quoted && ch == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      out.back() += '"';
+      ++i;
+    } else if (ch == '"') {
+      quoted = !quoted;
+    } else if (ch == ',' && !quoted) {
+      out.emplace_back();
+    } else {
+      out.back() += ch;
+    }
+  }
+  return out;
+}
+
+// runs.csv: the header of `uvms sweep` with the columns the figures draw, then rows of as many
+// fields, whose drawn fields are what the sweep writes there; returns the number of rows. A last
+// line without its newline (a write cut short) is left out with a warning, as the sweep does.
+long check_runs_csv(const std::string& path, const json& stats) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "", std::string("cannot read (") + std::strerror(errno) + ")");
+  std::string line;
+  if (!std::getline(in, line)) {
+    throw InputError(path, 0, "", "empty file, expected the header `uvms sweep` writes");
+  }
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  const std::vector<std::string> header = split_csv_fields(line);
+  if (header.front() != "index") {
+    throw InputError(path, 1, "",
+                     "not the runs.csv of `uvms sweep`: the header's first column is '" +
+                         header.front().substr(0, 40) + "', expected index");
+  }
+  auto column = [&](const std::string& name, const std::string& why) {
+    const int c = find_column(header, name);
+    if (c < 0) {
+      throw InputError(path, 1, "", "missing column '" + name.substr(0, 60) + "' (" + why + ")");
+    }
+    return static_cast<std::size_t>(c);
+  };
+  // the columns drawn: 0 number, 1 pass (1, 0 or empty), 2 diverged (0 or 1)
+  std::vector<std::pair<std::size_t, int>> drawn = {
+      {column("diverged", "whether each run diverged"), 2}};
+  for (const json& f : stats["factors"])
+    column(f["key"].get<std::string>(), "a factor of campaign.json");
+  for (const auto& [name, band] : stats["bands"].items()) {
+    drawn.emplace_back(
+        column(band["metric"].get<std::string>(), "band " + name + "'s metric in campaign.json"),
+        0);
+    drawn.emplace_back(column("pass_" + name, "band " + name + "'s verdicts"), 1);
+  }
+
+  long rows = 0;
+  int line_no = 1;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (in.eof()) {  // no newline after it: a write cut short
+      std::cerr << "uvms plot: warning: " << path << ":" << line_no
+                << ": a last line without its newline (a write cut short), left out as `uvms "
+                   "sweep` leaves it out\n";
+      break;
+    }
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) throw InputError(path, line_no, "", "empty line inside the table");
+    const std::vector<std::string> cells = split_csv_fields(line);
+    if (cells.size() != header.size()) {
+      throw InputError(path, line_no, "",
+                       std::to_string(cells.size()) + " fields, but the header has " +
+                           std::to_string(header.size()) + " columns");
+    }
+    if (cells[0].empty() || cells[0].find_first_not_of("0123456789") != std::string::npos) {
+      throw InputError(path, line_no, "column index",
+                       "'" + cells[0].substr(0, 40) + "' is not a run index");
+    }
+    for (const auto& [c, what] : drawn) {
+      const std::string& cell = cells[c];
+      const bool ok = what == 0   ? parse_number(cell).has_value()
+                      : what == 1 ? cell.empty() || cell == "0" || cell == "1"
+                                  : cell == "0" || cell == "1";
+      if (!ok) {
+        throw InputError(path, line_no, "column " + header[c],
+                         "'" + cell.substr(0, 40) + "' is not " +
+                             (what == 0   ? "a number"
+                              : what == 1 ? "1, 0 or empty (a band passed, failed, not judged)"
+                                          : "0 or 1"));
+      }
+    }
+    ++rows;
+  }
+  if (in.bad()) throw InputError(path, 0, "", "cannot read to the end");
+  return rows;
+}
+
+// a campaign folder, checked: campaign.json and plan.json parse and are a campaign's, runs.csv
+// holds the columns and cells the figures draw
+void check_campaign_folder(const std::string& dir) {
+  const fs::path d(dir);
+  const std::string stats_path = (d / "campaign.json").string(),
+                    plan_path = (d / "plan.json").string(), runs_path = (d / "runs.csv").string();
+  std::error_code ec;
+  for (const std::string* p : {&stats_path, &plan_path, &runs_path}) {
+    if (!fs::is_regular_file(*p, ec)) {
+      throw InputError(
+          *p, 0, "",
+          std::string("missing (a campaign folder written by `uvms sweep` has it") +
+              (p == &stats_path ? "; the sweep writes it when it ends or is stopped)" : ")"));
+    }
+  }
+  const json stats = parse_json(stats_path);
+  check_campaign_json(stats, stats_path);
+  const json plan = parse_json(plan_path);
+  if (!plan.is_object()) {
+    throw InputError(plan_path, 0, "", "not a JSON object (the plan.json of `uvms sweep`?)");
+  }
+  const std::string name = stats["name"].get<std::string>();
+  if (plan.contains("name") && plan["name"] != name) {
+    throw InputError(plan_path, 0, "name",
+                     "is " + plan["name"].dump().substr(0, 60) + ", but campaign.json's is '" +
+                         name + "': the files are of two campaigns");
+  }
+  const long rows = check_runs_csv(runs_path, stats);
+  const long done = stats["runs_done"].get<long>(), total = stats["runs"].get<long>();
+  if (rows != done) {
+    std::cerr << "uvms plot: warning: " << runs_path << " has " << rows << " runs, " << stats_path
+              << " counts " << done << " (runs_done): the rates drawn are "
+              << "campaign.json's, the histograms runs.csv's; `uvms sweep` into the folder "
+              << "brings campaign.json up to date\n";
+  }
+  if (!stats["complete"].get<bool>()) {
+    std::cerr << "uvms plot: warning: " << stats_path << ": the campaign is incomplete (" << done
+              << " of " << total << " runs): drawing those; `uvms sweep` of the same campaign "
+              << "into the folder runs the rest\n";
+  }
+}
+
+// the campaign figures: the folder checked, then uvms_campaign_plot.py, found beside the plot
+// script find_script() finds
+void plot_campaign(const PlotOptions& opt) {
+  const std::string& dir = opt.dirs.front();
+  check_campaign_folder(dir);
+  const std::string plot_script = find_script();
+  const fs::path script = fs::path(plot_script).parent_path() / kCampaignScript;
+  std::error_code ec;
+  if (!fs::is_regular_file(script, ec)) {
+    throw std::runtime_error(
+        std::string("cannot find the campaign plot script ") + kCampaignScript +
+        ": it is taken from the directory of the plot "
+        "script " +
+        plot_script + ", and " + script.string() + " is no file (install both scripts together)");
+  }
+  const std::string python = find_python();
+  const std::string out = opt.out.empty() ? dir : opt.out;
+  fs::create_directories(out, ec);
+  if (ec) throw std::runtime_error("cannot create " + out + ": " + ec.message());
+  const std::vector<std::string> args = {python,     script.string(), dir,        "--out",   out,
+                                         "--format", opt.format,      "--prefix", opt.prefix};
+  const int code = run_process(args, false);
+  if (code != 0) {
+    throw std::runtime_error(
+        "the campaign plot script failed (" +
+        (code < 0 ? std::string("did not run") : "exit " + std::to_string(code)) + "): " + python +
+        " " + script.string());
+  }
+}
+
+// a campaign folder is plotted alone: not with run directories, not with another campaign
+void check_no_mixing(const std::vector<std::string>& dirs) {
+  std::vector<std::string> campaigns, runs;
+  for (const std::string& dir : dirs) (is_campaign_folder(dir) ? campaigns : runs).push_back(dir);
+  if (campaigns.empty() || dirs.size() == 1) return;
+  if (runs.empty()) {
+    throw InputError(campaigns[1], 0, "",
+                     "a second campaign folder (after " + campaigns[0] +
+                         "): uvms plot draws one campaign at a time; run it once per folder");
+  }
+  throw InputError(campaigns[0], 0, "",
+                   "a campaign folder (campaign.json, plan.json) cannot be plotted with run "
+                   "directories (" +
+                       runs[0] + (runs.size() > 1 ? ", ..." : "") +
+                       "): give the campaign folder alone, or only run directories");
 }
 
 // --prefix is a plain file-name prefix: the figures go into the output directory and nowhere
@@ -593,6 +941,11 @@ class TempFile {
 void plot(const PlotOptions& opt) {
   // every input is checked before anything runs
   check_prefix(opt.prefix);
+  check_no_mixing(opt.dirs);
+  if (is_campaign_folder(opt.dirs.front())) {
+    plot_campaign(opt);
+    return;
+  }
   std::vector<Run> runs;
   for (const std::string& dir : opt.dirs) runs.push_back(read_run(dir));
   if (runs.size() > 1 && opt.out.empty()) {
@@ -627,15 +980,20 @@ void plot(const PlotOptions& opt) {
 
 void add_plot(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
-      "plot", "Figures like the paper's (Figs. 5-9) from run directories; several: comparisons");
+      "plot",
+      "Figures like the paper's (Figs. 5-9) from run directories (several: comparisons), or a "
+      "campaign's pass rates, metric distributions and pass-rate maps from its folder");
   auto opt = std::make_shared<PlotOptions>();
-  cmd->add_option("DIR", opt->dirs, "Run directories written by `uvms run` (log.csv, summary.json)")
+  cmd->add_option("DIR", opt->dirs,
+                  "Run directories written by `uvms run` (log.csv, summary.json), or one campaign "
+                  "folder written by `uvms sweep` (campaign.json, plan.json, runs.csv)")
       ->required();
   cmd->add_option("--format", opt->format, "Image format")
       ->check(CLI::IsMember({"png", "pdf", "svg"}))
       ->capture_default_str();
   cmd->add_option("--out", opt->out,
-                  "Output directory (default with one DIR: DIR; required with several)");
+                  "Output directory (default with one DIR: DIR; required with several run "
+                  "directories)");
   cmd->add_option("--prefix", opt->prefix,
                   "Prefix of the figure file names (e.g. case1_rac_): a plain file-name prefix, "
                   "no '/'");

@@ -37,6 +37,23 @@ std::vector<std::string> columns(const Campaign& c, const RunSummary& s) {
   return h;
 }
 
+// whether a stated band is judged in a run: its window has rows, or the run stopped before the
+// end of a scenario whose late window it would have reached (`late_possible`), failing it
+bool judged(const BandCheck& b, bool diverged, bool late_possible) {
+  return b.status == BandCheck::Status::kPass || b.status == BandCheck::Status::kFail ||
+         (diverged && b.status == BandCheck::Status::kNoData && (!b.late || late_possible));
+}
+
+// runs.csv's `passed`: the run completed and met every band judged in it (a run shorter than the
+// late window's start is judged on the other bands)
+bool passed(const RunSummary& s, bool late_possible) {
+  if (!s.status.completed()) return false;
+  for (const BandCheck& b : s.checks) {
+    if (judged(b, false, late_possible) && b.status != BandCheck::Status::kPass) return false;
+  }
+  return true;
+}
+
 // `late_possible`: the scenario runs past the late window's start (so that a run which stopped
 // before it has failed its late bands too)
 std::vector<std::string> fields(const Sample& sample, const RunSummary& s, bool late_possible) {
@@ -46,16 +63,15 @@ std::vector<std::string> fields(const Sample& sample, const RunSummary& s, bool 
   f.push_back(std::to_string(sample.seed));
   f.push_back(outcome_name(s.status.outcome));
   f.push_back(diverged ? "1" : "0");
-  f.push_back(s.passed() ? "1" : "0");  // false for a run that did not complete
+  f.push_back(passed(s, late_possible) ? "1" : "0");
   f.push_back(csv_number(s.status.t_stop));
   // per band: 1 pass, 0 fail (a diverged run fails every stated band), empty when the band is
   // not stated or its window has no rows (a late window after a short run's end)
   for (const BandCheck& b : s.checks) {
     f.push_back(csv_number(b.value));
-    const bool judged =
-        b.status == BandCheck::Status::kPass || b.status == BandCheck::Status::kFail ||
-        (diverged && b.status == BandCheck::Status::kNoData && (!b.late || late_possible));
-    f.push_back(!judged ? "" : (b.status == BandCheck::Status::kPass && !diverged ? "1" : "0"));
+    f.push_back(!judged(b, diverged, late_possible)
+                    ? ""
+                    : (b.status == BandCheck::Status::kPass && !diverged ? "1" : "0"));
   }
   for (const ErrorMetrics& e : s.errors) {
     for (double x : e.max_abs) f.push_back(csv_number(x));
@@ -76,8 +92,9 @@ CampaignRun run_campaign_index(const Campaign& c, long index, bool keep_log) {
   CampaignRun run;
   run.index = index;
   run.columns = columns(c, summary);
-  run.row = detail::csv_line(fields(s, summary, sc.bands.late_after <= sc.duration));
-  run.passed = summary.passed();
+  const bool late_possible = sc.bands.late_after <= sc.duration;
+  run.row = detail::csv_line(fields(s, summary, late_possible));
+  run.passed = passed(summary, late_possible);
   run.completed = log.status().completed();
   if (keep_log) {
     std::ostringstream csv;

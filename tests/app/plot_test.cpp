@@ -4,8 +4,13 @@
 // last tick; a bad run directory, log.csv or summary.json, a --prefix that is not a plain file-name
 // prefix, a missing plot script and a Python without matplotlib each give one clear message and a
 // non-zero exit; a diverged run is drawn up to its first non-finite value; figures are renamed into
-// place; the script is found from a build or a copy of the tool anywhere. The tests need
-// matplotlib (scripts/install-deps.sh installs it): without it they fail with the tool's message.
+// place; the script is found from a build or a copy of the tool anywhere. A campaign folder of
+// `uvms sweep` (tiny campaigns of 1 s runs) gives its figures of the documented pixel sizes, a
+// map only with two grid factors, drawn with campaign.json's rates and intervals; it is refused
+// beside run directories or another campaign, and a corrupt campaign.json, plan.json or runs.csv
+// is refused naming the file; the campaign script is taken from beside the plot script. The
+// tests need matplotlib (scripts/install-deps.sh installs it): without it they fail with the
+// tool's message.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -607,6 +612,330 @@ TEST_F(Plot, FiguresAreRenamedIntoPlace) {
   std::sort(names.begin(), names.end());
   EXPECT_EQ(names, (std::vector<std::string>{"arms.png", "robot3d.png", "vehicle.png"}));
   EXPECT_NE(fs::status(out / "arms.png").permissions() & fs::perms::others_read, fs::perms::none);
+}
+
+// ---- campaign folders ------------------------------------------------------------------------
+
+// tiny campaigns of 1 s runs of case 1 (the late window from 0.5 s, so that every band is judged):
+// a grid factor and a distribution (no map), two grid factors (a map), no factor (bars per band)
+const char* kGridAndUniform = R"(name: grid_and_uniform
+scenario: case1
+overrides: {duration: 1, bands.late_after: 0.5}
+runs: 2
+factors:
+  sensors.attitude_noise: [0.0005, 0.002]
+  controller.drag_scale: {uniform: [0.5, 1.5]}
+)";
+const char* kTwoGrids = R"(name: two_grids
+scenario: case1
+overrides: {duration: 1, bands.late_after: 0.5}
+seeds: [1, 2]
+factors:
+  sensors.attitude_noise: [0.0005, 0.002]
+  controller.delay: [0, 0.025]
+)";
+const char* kNoFactor = R"(name: no_factor
+scenario: case1
+overrides: {duration: 1, bands.late_after: 0.5}
+seeds: [1, 2]
+factors: {}
+)";
+
+// a stand-in for both scripts that keeps its arguments in --out as argv.txt
+const char* kArgvStub =
+    "import sys\n"
+    "a = sys.argv[1:]\n"
+    "open(a[a.index('--out') + 1] + '/argv.txt', 'w').write('\\n'.join(a))\n";
+
+// the campaigns swept once, and one run directory, shared by the tests
+class PlotCampaign : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+#ifdef UVMS_APP_PATH
+    suite_dir_ = new fs::path(make_temp_dir("uvms_plot_campaign_test"));
+    for (const auto& [name, text] :
+         {std::pair<std::string, const char*>{"grid_and_uniform", kGridAndUniform},
+          {"two_grids", kTwoGrids},
+          { "no_factor",
+            kNoFactor }}) {
+      const fs::path yaml = *suite_dir_ / (name + ".yaml");
+      write_file(yaml, text);
+      const std::string args = "sweep " + shell_quote(yaml.string()) + " --quiet --jobs 2 --out " +
+                               shell_quote((*suite_dir_ / name).string());
+      const RunResult r = run_uvms(*suite_dir_, args);
+      ASSERT_EQ(r.exit_code, 0) << "uvms " << args << "\n" << r.err;
+    }
+    const std::string args =
+        "run case1 --quiet --set duration=1 --out " + shell_quote((*suite_dir_ / "run").string());
+    const RunResult r = run_uvms(*suite_dir_, args);
+    ASSERT_EQ(r.exit_code, 0) << "uvms " << args << "\n" << r.err;
+#endif
+  }
+
+  static void TearDownTestSuite() {
+    if (suite_dir_ == nullptr) return;
+    remove_temp_dir(*suite_dir_);
+    delete suite_dir_;
+    suite_dir_ = nullptr;
+  }
+
+  void SetUp() override {
+#ifndef UVMS_APP_PATH
+    GTEST_SKIP() << "the uvms tool is not built (UVMS_BUILD_APP=OFF)";
+#else
+    ASSERT_NE(suite_dir_, nullptr);
+    dir_ = make_temp_dir("uvms_plot_campaign_case");
+#endif
+  }
+
+  void TearDown() override { remove_temp_dir(dir_); }
+
+  RunResult run(const std::string& args, const std::string& env = "") {
+    return run_uvms(dir_, args, env);
+  }
+
+  // a copy of a swept folder in this test's directory, to draw into or to spoil
+  fs::path copy_of(const std::string& name) {
+    const fs::path to = dir_ / ("copy_" + name);
+    fs::copy(*suite_dir_ / name, to, fs::copy_options::recursive);
+    return to;
+  }
+
+  std::string path_of(const std::string& name) const { return (dir_ / name).string(); }
+
+  static std::string folder(const std::string& name) {
+    return shell_quote((*suite_dir_ / name).string());
+  }
+
+  // UVMS_PLOT_SCRIPT naming a stand-in plot script with a stand-in campaign script beside it
+  std::string stub_scripts(bool with_campaign_script = true) {
+    const fs::path stubs = dir_ / "stubs";
+    fs::create_directories(stubs);
+    write_file(stubs / "uvms_plot.py", kArgvStub);
+    if (with_campaign_script) write_file(stubs / "uvms_campaign_plot.py", kArgvStub);
+    return "UVMS_PLOT_SCRIPT=" + shell_quote((stubs / "uvms_plot.py").string());
+  }
+
+  static fs::path* suite_dir_;
+  fs::path dir_;
+};
+
+fs::path* PlotCampaign::suite_dir_ = nullptr;
+
+// the names of the files in `dir`, sorted
+std::vector<std::string> file_names(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST_F(PlotCampaign, ACampaignFolderGivesItsFiguresInIt) {
+  const fs::path c = copy_of("grid_and_uniform");
+  const RunResult r = run("plot " + shell_quote(c.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  expect_figure(c / "campaign_pass_rates.png", 1200, 800);
+  expect_figure(c / "campaign_metrics.png", 1200, 1000);
+  EXPECT_NE(r.out.find("campaign_pass_rates.png"), std::string::npos) << r.out;
+  // one grid factor: no map; a campaign folder gives no run figures
+  EXPECT_EQ(file_names(c),
+            (std::vector<std::string>{"campaign.json", "campaign_metrics.png",
+                                      "campaign_pass_rates.png", "plan.json", "runs.csv"}));
+}
+
+TEST_F(PlotCampaign, TwoGridFactorsGiveAMapOfThePassRate) {
+  const fs::path out = dir_ / "figures";
+  const RunResult r =
+      run("plot " + folder("two_grids") + " --out " + shell_quote(out.string()) + " --prefix c_");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_figure(out / "c_campaign_pass_rates.png", 1200, 800);
+  expect_figure(out / "c_campaign_metrics.png", 1200, 1000);
+  expect_figure(out / "c_campaign_map_1.png", 1000, 800);
+  EXPECT_EQ(file_names(out).size(), 3u);
+  // the campaign folder is untouched
+  EXPECT_EQ(file_names(*suite_dir_ / "two_grids"),
+            (std::vector<std::string>{"campaign.json", "plan.json", "runs.csv"}));
+}
+
+TEST_F(PlotCampaign, ACampaignWithoutFactorsGivesItsBandsRates) {
+  const fs::path out = dir_ / "figures";
+  const RunResult r = run("plot " + folder("no_factor") + " --out " + shell_quote(out.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_figure(out / "campaign_pass_rates.png", 1200, 800);
+  expect_figure(out / "campaign_metrics.png", 1200, 1000);
+  EXPECT_FALSE(fs::exists(out / "campaign_map_1.png"));
+}
+
+// the rates and intervals drawn are campaign.json's, not computed again from runs.csv: made-up
+// ones (not those of the runs, nor Wilson intervals) are what the figures' texts say (SVG with
+// text kept as text)
+TEST_F(PlotCampaign, TheFiguresDrawCampaignJsonsRatesAndIntervals) {
+  const fs::path c = copy_of("two_grids");
+  json stats = json::parse(read_file(c / "campaign.json"));
+  ASSERT_TRUE(stats["bands"].contains("base_attitude"));
+  stats["bands"]["base_attitude"]["passed"] = 3;
+  stats["bands"]["base_attitude"]["runs"] = 8;
+  stats["bands"]["base_attitude"]["rate"] = 0.375;
+  stats["bands"]["base_attitude"]["wilson95"] = {0.123, 0.456};
+  json& cell = stats["grid_maps"][0]["cells"][1][0]["all_bands"];
+  cell = {{"passed", 1}, {"runs", 2}, {"rate", 0.5}, {"wilson95", {0.111, 0.888}}};
+  write_file(c / "campaign.json", stats.dump(2));
+  write_file(dir_ / "matplotlibrc", "svg.fonttype: none\n");
+  const fs::path out = dir_ / "svg";
+  const RunResult r =
+      run("plot " + shell_quote(c.string()) + " --format svg --out " + shell_quote(out.string()),
+          "MATPLOTLIBRC=" + shell_quote((dir_ / "matplotlibrc").string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string metrics = read_file(out / "campaign_metrics.svg");
+  EXPECT_NE(metrics.find(">3/8 passed: 37.5 %, 95 % CI 12.3 % to 45.6 %<"), std::string::npos);
+  EXPECT_NE(metrics.find("(rad)"), std::string::npos) << "the attitude metric's unit";
+  EXPECT_NE(metrics.find("(m)"), std::string::npos) << "the position metrics' unit";
+  const std::string map = read_file(out / "campaign_map_1.svg");
+  EXPECT_NE(map.find(">1/2<"), std::string::npos);
+  EXPECT_NE(map.find(">[11.1 %, 88.8 %]<"), std::string::npos);
+  EXPECT_NE(map.find(">controller.delay<"), std::string::npos) << "the axis names its factor";
+  const std::string rates = read_file(out / "campaign_pass_rates.svg");
+  EXPECT_NE(rates.find("base attitude ≤ 0.1 rad"), std::string::npos) << "the legend";
+}
+
+TEST_F(PlotCampaign, ACampaignFolderIsPlottedAlone) {
+  const std::string out = " --out " + shell_quote(path_of("o"));
+  expect_bad_input(run("plot " + folder("run") + " " + folder("two_grids") + out),
+                   {(*suite_dir_ / "two_grids").string(),
+                    "a campaign folder (campaign.json, plan.json) cannot be plotted with run "
+                    "directories",
+                    (*suite_dir_ / "run").string()});
+  expect_bad_input(run("plot " + folder("two_grids") + " " + folder("run") + out),
+                   {"cannot be plotted with run directories"});
+  expect_bad_input(run("plot " + folder("two_grids") + " " + folder("no_factor") + out),
+                   {(*suite_dir_ / "no_factor").string(), "one campaign at a time"});
+  EXPECT_FALSE(fs::exists(dir_ / "o"));  // refused before anything was made
+}
+
+TEST_F(PlotCampaign, ACorruptCampaignJsonIsRefusedNamingTheFile) {
+  const fs::path c = copy_of("two_grids");
+  const std::string path = (c / "campaign.json").string();
+  const std::string good = read_file(path);
+  const std::string plot = "plot " + shell_quote(c.string());
+
+  write_file(path, good.substr(0, good.size() / 2));  // cut short
+  expect_bad_input(run(plot), {path + ":", "not valid JSON"});
+
+  json stats = json::parse(good);
+  stats["bands"]["base_attitude"].erase("wilson95");
+  write_file(path, stats.dump(2));
+  expect_bad_input(run(plot), {path + ": bands.base_attitude.wilson95: missing"});
+
+  stats = json::parse(good);
+  stats["by_factor"]["controller.delay"][1]["all_bands"]["rate"] = "high";
+  write_file(path, stats.dump(2));
+  expect_bad_input(run(plot), {path + ": by_factor.controller.delay[1].all_bands.rate",
+                               "expected a finite number, got string"});
+
+  stats = json::parse(good);
+  stats["grid_maps"][0]["cells"].erase(1);
+  write_file(path, stats.dump(2));
+  expect_bad_input(run(plot), {path + ": grid_maps[0].cells", "a row per level"});
+
+  // a run's summary.json is not a campaign's
+  fs::copy_file(*suite_dir_ / "run" / "summary.json", path, fs::copy_options::overwrite_existing);
+  expect_bad_input(run(plot), {path, "missing", "not the campaign.json of `uvms sweep`"});
+
+  fs::remove(path);
+  expect_bad_input(run(plot), {path + ": missing"});
+  EXPECT_FALSE(fs::exists(c / "campaign_pass_rates.png"));  // nothing drawn
+}
+
+TEST_F(PlotCampaign, AMalformedRunsCsvOrPlanIsRefusedNamingTheFile) {
+  const fs::path c = copy_of("two_grids");
+  const std::string runs = (c / "runs.csv").string();
+  const std::string good = read_file(runs);
+  const std::string plot = "plot " + shell_quote(c.string());
+
+  // a metric that is not a number on the third line
+  write_file(runs, with_cell(good, 1, "base_attitude_max", "0.1x"));
+  expect_bad_input(run(plot), {runs + ":3: column base_attitude_max", "'0.1x' is not a number"});
+  write_file(runs, with_cell(good, 0, "pass_base_attitude", "yes"));
+  expect_bad_input(run(plot), {runs + ":2: column pass_base_attitude", "'yes'"});
+
+  // a column the figures draw missing from the header
+  std::string text = good;
+  text.replace(text.find("base_attitude_max,"), 18, "base_attitude_MAX,");
+  write_file(runs, text);
+  expect_bad_input(run(plot), {runs + ":1:", "missing column 'base_attitude_max'"});
+
+  // a row short of a field; not a runs.csv at all
+  text = good;
+  const std::size_t end = text.find('\n', text.find('\n') + 1);
+  text.erase(text.rfind(',', end), end - text.rfind(',', end));
+  write_file(runs, text);
+  expect_bad_input(run(plot), {runs + ":2:", "fields"});
+  write_file(runs, read_file(*suite_dir_ / "run" / "log.csv"));
+  expect_bad_input(run(plot), {runs + ":1:", "expected index"});
+
+  fs::remove(runs);
+  expect_bad_input(run(plot), {runs + ": missing"});
+  write_file(runs, good);
+
+  // plan.json: JSON, of the same campaign
+  const std::string plan = (c / "plan.json").string();
+  write_file(plan, "{\"name\": \"another\"}");
+  expect_bad_input(run(plot), {plan + ": name:", "two campaigns"});
+  write_file(plan, "not json");
+  expect_bad_input(run(plot), {plan, "not valid JSON"});
+  fs::remove(plan);
+  expect_bad_input(run(plot), {plan + ": missing"});
+  EXPECT_FALSE(fs::exists(c / "campaign_pass_rates.png"));  // nothing drawn
+}
+
+// a last line cut short (a killed sweep) is left out as the sweep leaves it out; an incomplete
+// campaign is drawn with a warning
+TEST_F(PlotCampaign, ACutLastLineAndAnIncompleteCampaignAreDrawnWithWarnings) {
+  const fs::path c = copy_of("two_grids");
+  const std::string good = read_file(c / "runs.csv");
+  write_file(c / "runs.csv", good + "8,0.0005,0,1,compl");
+  json stats = json::parse(read_file(c / "campaign.json"));
+  stats["complete"] = false;
+  stats["runs"] = 12;
+  write_file(c / "campaign.json", stats.dump(2));
+  const RunResult r = run("plot " + shell_quote(c.string()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: " + (c / "runs.csv").string() + ":10: a last line without"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("incomplete (8 of 12 runs)"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("Traceback"), std::string::npos) << r.err;
+  expect_figure(c / "campaign_pass_rates.png", 1200, 800);
+  expect_figure(c / "campaign_metrics.png", 1200, 1000);
+}
+
+// uvms_campaign_plot.py comes from the directory of the uvms_plot.py the tool finds, and gets the
+// folder, --out, --format and --prefix; missing there, the tool says where it looked
+TEST_F(PlotCampaign, TheCampaignScriptIsTakenFromBesideThePlotScript) {
+  const fs::path out = dir_ / "o";
+  const std::string plot = "plot " + folder("two_grids") + " --out " + shell_quote(out.string()) +
+                           " --format pdf --prefix x_";
+  RunResult r = run(plot, stub_scripts());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_file(out / "argv.txt"), (*suite_dir_ / "two_grids").string() + "\n--out\n" +
+                                             out.string() + "\n--format\npdf\n--prefix\nx_");
+
+  fs::remove(out / "argv.txt");
+  fs::remove(dir_ / "stubs" / "uvms_campaign_plot.py");
+  r = run(plot, stub_scripts(false));
+  EXPECT_EQ(r.exit_code, kExitFailure) << r.err;
+  EXPECT_NE(r.err.find("cannot find the campaign plot script uvms_campaign_plot.py"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find((dir_ / "stubs" / "uvms_campaign_plot.py").string()), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out / "argv.txt"));
+
+  // the source tree's campaign script is there, beside its uvms_plot.py
+#ifdef UVMS_SOURCE_DIR
+  EXPECT_TRUE(fs::is_regular_file(fs::path(UVMS_SOURCE_DIR) / "scripts" / "uvms_campaign_plot.py"));
+#endif
 }
 
 }  // namespace

@@ -75,8 +75,11 @@ TEST(Sweep, ADivergingRunIsRecordedAndTheCampaignGoesOn) {
   EXPECT_EQ(j["worst"][0]["outcome"], "non_finite");
   EXPECT_NE(j["worst"][0]["command"].get<std::string>().find("--set 'current=[100000, 0, 0]'"),
             std::string::npos);
-  // the late window after a 1 s run has no rows: not judged
+  // the late window after a 1 s run has no rows: not judged, and the runs that meet every other
+  // band pass (the level without the current: its 6 runs)
   EXPECT_FALSE(j["bands"].contains("tipR_position_late"));
+  EXPECT_EQ(levels[0]["all_bands"]["passed"], 6);
+  EXPECT_EQ(levels[1]["all_bands"]["passed"], 0);
   fs::remove_all(dir);
 }
 

@@ -18,7 +18,7 @@ struct CampaignRun {
   /// per error metric its largest, late largest and RMS per axis
   std::vector<std::string> columns;
   std::string row;      ///< the run's line of runs.csv, its newline included
-  bool passed = false;  ///< every stated band met (false for a run that did not complete)
+  bool passed = false;  ///< the run completed and met every band judged in it (runs.csv)
   /// With keep_log: the run's log.csv and summary.json (with the scenario's settings).
   std::string log_csv, summary_json;
   bool completed = true;  ///< the run reached its duration
