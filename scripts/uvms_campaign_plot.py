@@ -21,7 +21,6 @@ import json
 import math
 import os
 import sys
-import tempfile
 
 import matplotlib
 
@@ -33,9 +32,12 @@ from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.ticker import MaxNLocator, PercentFormatter  # noqa: E402
 from matplotlib.transforms import offset_copy  # noqa: E402
 
+# the panel labels and the figure writer (a temporary file, then a rename) are the run figures'
+# (uvms_plot.py, beside this script, where uvms plot finds both); imported before this script's
+# own rcParams, which then win
+from uvms_plot import panel, save  # noqa: E402
+
 DPI = 100
-UMASK = os.umask(0o022)
-os.umask(UMASK)
 # width, height in inches; × DPI gives the PNG's pixels
 SIZES = {
     "campaign_pass_rates": (12.0, 8.0),  # 1200 × 800
@@ -62,29 +64,6 @@ plt.rcParams.update({
     "grid.alpha": 0.35,
     "lines.linewidth": 1.3,
 })
-
-
-def panel(i):
-    """The panel label: (a), (b), ..."""
-    return "(" + chr(ord("a") + i) + ")"
-
-
-def save(fig, out_dir, prefix, name, fmt):
-    """Writes the figure under a temporary name in out_dir, then renames it in place: a figure
-    file is either the old one or the whole new one, never half written."""
-    path = os.path.join(out_dir, f"{prefix}{name}.{fmt}")
-    fd, tmp = tempfile.mkstemp(dir=out_dir, prefix=f".{prefix}{name}.", suffix=f".{fmt}.tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            fig.savefig(f, dpi=DPI, format=fmt)
-        os.chmod(tmp, 0o666 & ~UMASK)  # mkstemp's file is private; a figure is not
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
-    finally:
-        plt.close(fig)
-    print(f"wrote {path}")
 
 
 # ---- what campaign.json and runs.csv say -------------------------------------------------------

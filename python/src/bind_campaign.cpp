@@ -24,20 +24,6 @@ namespace {
 
 using namespace nb::literals;
 
-const char* kind_name(Factor::Kind k) {
-  switch (k) {
-    case Factor::Kind::kGrid:
-      return "grid";
-    case Factor::Kind::kUniform:
-      return "uniform";
-    case Factor::Kind::kNormal:
-      return "normal";
-    case Factor::Kind::kLogUniform:
-      return "log_uniform";
-  }
-  return "?";
-}
-
 // the sweep's figures, as uvms.campaign.run returns them (with the files' paths)
 nb::dict result_dict(const SweepResult& r) {
   nb::dict d;
@@ -75,13 +61,7 @@ nb::dict sweep(const Campaign& c, const std::string& out, int jobs, const std::s
   opt.progress = [&](const SweepProgress& p) {
     nb::gil_scoped_acquire gil;
     if (PyErr_CheckSignals() != 0) {
-      PyObject *type = nullptr, *value = nullptr, *tb = nullptr;
-      PyErr_Fetch(&type, &value, &tb);
-      PyErr_NormalizeException(&type, &value, &tb);
-      if (tb != nullptr) PyException_SetTraceback(value, tb);
-      interrupt = nb::steal(value);
-      Py_XDECREF(type);
-      Py_XDECREF(tb);
+      interrupt = take_raised_exception();
       stop = true;
     }
     if (!progress.is_none() && !stop) {
@@ -123,7 +103,7 @@ void bind_campaign(nb::module_& m) {
             for (const Factor& f : c.factors) {
               nb::dict d;
               d["key"] = f.key;
-              d["kind"] = kind_name(f.kind);
+              d["kind"] = factor_kind_name(f.kind);
               if (f.kind == Factor::Kind::kGrid) {
                 d["levels"] = f.levels;
               } else {

@@ -62,13 +62,7 @@ RunResult run(const Scenario& sc, nb::handle controller, bool progress) {
   auto on_progress = [&](double t) {
     nb::gil_scoped_acquire gil;
     if (PyErr_CheckSignals() != 0) {
-      PyObject *type = nullptr, *value = nullptr, *tb = nullptr;
-      PyErr_Fetch(&type, &value, &tb);
-      PyErr_NormalizeException(&type, &value, &tb);
-      if (tb != nullptr) PyException_SetTraceback(value, tb);
-      interrupt = nb::steal(value);
-      Py_XDECREF(type);
-      Py_XDECREF(tb);
+      interrupt = take_raised_exception();
       stop = true;
     }
     if (progress) PySys_WriteStderr("\r  t = %5.1f / %.1f s", t, duration);

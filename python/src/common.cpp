@@ -173,4 +173,14 @@ Eigen::Matrix3d mat3_arg(nb::handle h, const char* fn, const char* name) {
   return M;
 }
 
+nb::object take_raised_exception() {
+  PyObject *type = nullptr, *value = nullptr, *tb = nullptr;
+  PyErr_Fetch(&type, &value, &tb);
+  PyErr_NormalizeException(&type, &value, &tb);
+  if (tb != nullptr) PyException_SetTraceback(value, tb);
+  Py_XDECREF(type);
+  Py_XDECREF(tb);
+  return nb::steal(value);
+}
+
 }  // namespace uvms::python

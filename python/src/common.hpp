@@ -103,6 +103,10 @@ void bind_state(nb::module_& m);
 void bind_algorithms(nb::module_& m);
 void bind_simulation(nb::module_& m);
 void bind_control(nb::module_& m);
+/// The exception Python has pending (as PyErr_CheckSignals leaves KeyboardInterrupt), normalized,
+/// with its traceback, taken off the error indicator. Call with the GIL held.
+nb::object take_raised_exception();
+
 void bind_scenario(nb::module_& m);
 void bind_campaign(nb::module_& m);
 

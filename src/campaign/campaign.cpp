@@ -323,4 +323,18 @@ std::string reproduce_command(const Campaign& c, const Sample& s) {
   return cmd;
 }
 
+const char* factor_kind_name(Factor::Kind kind) {
+  switch (kind) {
+    case Factor::Kind::kGrid:
+      return "grid";
+    case Factor::Kind::kUniform:
+      return "uniform";
+    case Factor::Kind::kNormal:
+      return "normal";
+    case Factor::Kind::kLogUniform:
+      return "log_uniform";
+  }
+  return "?";
+}
+
 }  // namespace uvms

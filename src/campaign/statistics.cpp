@@ -15,20 +15,6 @@ namespace {
 using json = nlohmann::ordered_json;
 using detail::parse_csv_number;
 
-const char* kind_name(Factor::Kind k) {
-  switch (k) {
-    case Factor::Kind::kGrid:
-      return "grid";
-    case Factor::Kind::kUniform:
-      return "uniform";
-    case Factor::Kind::kNormal:
-      return "normal";
-    case Factor::Kind::kLogUniform:
-      return "log_uniform";
-  }
-  return "?";
-}
-
 json rate(long k, long n) {
   const auto [lo, hi] = wilson_interval(k, n);
   return {{"passed", k},
@@ -89,7 +75,7 @@ std::string campaign_statistics(const Campaign& c, const RunsTable& t, int worst
             {"runs", c.runs()}, {"runs_done", n},       {"complete", n == c.runs()}};
   json factors = json::array();
   for (const Factor& f : c.factors) {
-    json d = {{"key", f.key}, {"kind", kind_name(f.kind)}};
+    json d = {{"key", f.key}, {"kind", factor_kind_name(f.kind)}};
     if (f.kind == Factor::Kind::kGrid) {
       d["levels"] = f.levels;
     } else {

@@ -47,6 +47,9 @@ struct Campaign {
   long runs() const { return cells() * replicates; }
 };
 
+/// "grid", "uniform", "normal" or "log_uniform" (campaign.json's `kind`).
+const char* factor_kind_name(Factor::Kind kind);
+
 /// The most runs one campaign may have.
 inline constexpr long kMaxCampaignRuns = 10'000'000;
 
