@@ -98,4 +98,14 @@ void Plant::evaluate(double dt, const State& stage, const Eigen::VectorXd& aux, 
   }
 }
 
+bool Plant::joint_damping(const State& state, const Eigen::VectorXd& aux, Eigen::VectorXd& d) {
+  if (servos_.mode() != JointServos::Mode::kVelocity) return false;
+  for (int j = 0; j < model_.njoints(); ++j) {
+    const double raw =
+        servos_.kp()[j] * (servos_.commands()[j] - state.zeta[6 + j]) + servos_.ki()[j] * aux[j];
+    d[j] = servos_.clamp_side(j, raw) == 0 ? servos_.kp()[j] : 0.0;
+  }
+  return true;
+}
+
 }  // namespace uvms

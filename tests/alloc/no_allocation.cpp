@@ -125,7 +125,8 @@ TEST_P(NoAllocation, PlantStepAllocatesNothing) {
     } else {
       plant.servos().set_torque_commands(torques);
     }
-    plant.step(1e-3, k % 2 == 0 ? Integrator::rk4 : Integrator::rk6);
+    plant.step(1e-3,
+               k % 3 == 0 ? Integrator::rk4 : (k % 3 == 1 ? Integrator::rk6 : Integrator::etdrk4));
   }
   EXPECT_EQ(g_allocations.load() - before, 0);
   EXPECT_GT(plant.sensors().measurement().tracker_time, 0.0);

@@ -109,8 +109,9 @@ TEST(Plant, OwnsItsModelWithTheGivenCurrent) {
                std::invalid_argument);
 }
 
-// the state after 0.4 s of steps h with `method`, the actuators in the loop (thrust lag, servos)
-Eigen::VectorXd actuated_run(const Model& model, Integrator method, double h) {
+// the state after 0.4 s of steps h with `method`, the actuators in the loop (thrust lag, servos);
+// `smooth`: every step must stay clear of the servos' torque clamps (for an order of accuracy)
+Eigen::VectorXd actuated_run(const Model& model, Integrator method, double h, bool smooth = true) {
   ActuatorSettings actuators;
   actuators.thruster_time_constant = 0.05;
   State start = case1_start(model);
@@ -124,9 +125,11 @@ Eigen::VectorXd actuated_run(const Model& model, Integrator method, double h) {
   const int steps = static_cast<int>(std::lround(0.4 / h));
   for (int k = 0; k < steps; ++k) {
     plant.step(h, method);
-    for (int j = 0; j < model.njoints(); ++j) EXPECT_FALSE(plant.servos().saturated()[j]);
+    for (int j = 0; j < model.njoints(); ++j) {
+      if (smooth) EXPECT_FALSE(plant.servos().saturated()[j]);
+    }
   }
-  EXPECT_EQ(plant.refined_steps(), 0);
+  if (smooth) EXPECT_EQ(plant.refined_steps(), 0);
   Eigen::VectorXd y(3 + 4 + 2 * model.njoints() + 6);
   y << plant.state().r0, plant.state().q0.coeffs(), plant.state().phi, plant.state().zeta;
   return y;
@@ -157,6 +160,41 @@ TEST(Plant, StepIsFourthOrderWithTheActuatorsInTheLoop) {
 
 TEST(Plant, StepIsSixthOrderWithRk6) {
   expect_error_ratios(Integrator::rk6, 0.4 / 2048, 50.0, 80.0);  // 2⁶
+}
+
+// ETDRK4 keeps RK4's order with the servo damping taken exactly: the ratio tends to 2⁴ as h
+// shrinks, from below (Cox and Matthews' method loses some of its order on stiff problems,
+// Hochbruck and Ostermann, SIAM J. Numer. Anal. 43, 2005): better than third order (2³) here
+TEST(Plant, StepIsFourthOrderWithEtdrk4) {
+  expect_error_ratios(Integrator::etdrk4, 0.4 / 4096, 11.0, 20.0);
+}
+
+// at half the controller period the servos' stiff mode (|λ| h ≈ 3, beyond RK4's stability
+// interval) leaves RK4 far off, while etdrk4 stays close to a fine run
+TEST(Plant, Etdrk4StaysAccurateWhereTheServosLimitRk4) {
+  Model model = test::load_test_model("paper_uvms");
+  model.effects.drag = false;
+  const Eigen::VectorXd reference = actuated_run(model, Integrator::rk4, 0.4 / 4096);
+  const double h = 0.025;
+  const double etd = (actuated_run(model, Integrator::etdrk4, h, false) - reference).norm();
+  const double rk4 = (actuated_run(model, Integrator::rk4, h, false) - reference).norm();
+  EXPECT_LT(etd, 1e-4);
+  EXPECT_GT(rk4, 20.0 * etd);
+}
+
+// with no damping declared (torque mode), etdrk4 is RK4, digit for digit
+TEST(Plant, Etdrk4WithoutDampingIsRk4) {
+  const Model model = test::load_test_model("paper_uvms");
+  auto run = [&](Integrator method) {
+    Plant plant(model, ActuatorSettings{}, ideal_sensors(), case1_start(model), Vec3::Zero(), 1);
+    plant.servos().set_torque_commands(Eigen::VectorXd::Constant(model.njoints(), 0.1));
+    for (int k = 0; k < 50; ++k) plant.step(0.01, method);
+    return plant.state();
+  };
+  const State a = run(Integrator::rk4), b = run(Integrator::etdrk4);
+  EXPECT_EQ(a.zeta, b.zeta);
+  EXPECT_EQ(a.phi, b.phi);
+  EXPECT_EQ(a.r0, b.r0);
 }
 
 // a step in which a servo's torque clamp switches is done again in substeps: it ends where

@@ -13,6 +13,7 @@
 /// the step would cut the method to first order in h.
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <array>
 #include <string_view>
 
@@ -26,12 +27,19 @@ namespace uvms {
 enum class Integrator {
   rk4,  ///< classic Runge-Kutta, 4 stages, order 4
   rk6,  ///< Butcher's (1964), 7 stages, order 6
+  /// Exponential time differencing RK4 (S. M. Cox and P. C. Matthews, "Exponential time
+  /// differencing for stiff systems", J. Comput. Phys. 176, 2002): the joints' velocity damping
+  /// that the inputs declare (StageInputs::joint_damping, the servo loops' K_p), with the mass
+  /// matrix of the step's start, is integrated exactly through its matrix functions, the rest
+  /// of the dynamics by the exponential RK4 stages; order 4, and no step limit from the servos'
+  /// stiff mode. Without declared damping it is RK4.
+  etdrk4,
 };
 
 /// The names in scenario files and summary.json, in the enum's order.
-inline constexpr std::array<const char*, 2> kIntegratorNames = {"rk4", "rk6"};
+inline constexpr std::array<const char*, 3> kIntegratorNames = {"rk4", "rk6", "etdrk4"};
 
-/// "rk4" or "rk6".
+/// "rk4", "rk6" or "etdrk4".
 std::string_view integrator_name(Integrator method);
 
 /// Inputs evaluated at every stage.
@@ -43,6 +51,14 @@ class StageInputs {
   /// normalised) and auxiliary states `aux`. Must allocate nothing.
   virtual void evaluate(double dt, const State& stage, const Eigen::VectorXd& aux,
                         Eigen::VectorXd& u, Eigen::VectorXd& aux_dot) = 0;
+  /// The joints' velocity damping in the input at the step's start `state`, `aux`: d (N m s/rad,
+  /// njoints, each ≥ 0) such that the joint inputs are u_{6+j} = −d_j φ̇_j + terms whose
+  /// dependence on the state is mild (Integrator::etdrk4 takes the damping part exactly).
+  /// Returns false for none (the default: etdrk4 is then RK4). Must allocate nothing.
+  virtual bool joint_damping(const State& state, const Eigen::VectorXd& aux, Eigen::VectorXd& d) {
+    (void)state, (void)aux, (void)d;
+    return false;
+  }
 };
 
 /// Workspace for rk_step (sized once, for every method; the step allocates nothing).
@@ -57,6 +73,14 @@ struct RkWorkspace {
   Eigen::VectorXd u[kMaxStages];         ///< the input at the stages
   Eigen::VectorXd aux;                   ///< the auxiliary states at a stage
   Eigen::VectorXd aux_dot[kMaxStages];   ///< their rates at the stages
+  /// etdrk4: the damping d and √d; with √D (Sᵀ M⁻¹ S) √D = Q Λ Qᵀ (S selects the joint rates
+  /// from ζ, D = diag(d)), W = M⁻¹ S √D Q, so that the damping L = −M⁻¹ S D Sᵀ = −W Qᵀ √D Sᵀ
+  /// and each of the step's functions f(hL) = f(0) I + W diag(etd[f]) Qᵀ √D Sᵀ
+  static constexpr int kEtdFunctions = 6;
+  Eigen::VectorXd damping, sqrt_damping, p;
+  Eigen::VectorXd etd[kEtdFunctions];
+  Eigen::MatrixXd W, B, minv_s;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen;
 };
 
 /// One step of length h of `method` with u held constant over the step. Throws
