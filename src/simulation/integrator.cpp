@@ -59,6 +59,11 @@ class HeldInput final : public StageInputs {
   const Eigen::Ref<const Eigen::VectorXd>& u_;
 };
 
+// etdrk4's functions at z = 0: e^(z/2), φ1(z/2) and e^z are 1; the weights of N_n, of N_a and
+// N_b, and of N_c are RK4's
+constexpr double kEtdAtZero[RkWorkspace::kEtdFunctions] = {1.0,       1.0,       1.0,
+                                                           1.0 / 6.0, 1.0 / 3.0, 1.0 / 6.0};
+
 // φ_k(z) = Σ_j z^j / (j + k)! for k = 0..3 (φ0 = e^z), z ≤ 0: by the series for |z| < 1 (where
 // the closed forms lose digits to cancellation), else closed
 void phi_functions(double z, double phi[4]) {
@@ -121,12 +126,10 @@ bool damping_functions(const Model& model, Data& data, RkWorkspace& work, const 
         full[1] - 3.0 * full[2] + 4.0 * full[3],  // the weight of N_n
         2.0 * full[2] - 4.0 * full[3],            // of N_a and N_b
         -full[2] + 4.0 * full[3]};                // of N_c
-    const double zero[RkWorkspace::kEtdFunctions] = {1.0,       1.0,       1.0,
-                                                     1.0 / 6.0, 1.0 / 3.0, 1.0 / 6.0};
     // f'(0): e^(z/2) → 1/2, φ1(z/2) → 1/4, e^z → 1, and the weights' slopes
     const double slope[RkWorkspace::kEtdFunctions] = {0.5, 0.25, 1.0, 1.0 / 6.0, 1.0 / 6.0, 0.0};
     for (int f = 0; f < RkWorkspace::kEtdFunctions; ++f) {
-      work.etd[f][k] = lambda * h > 1e-9 ? (fz[f] - zero[f]) / lambda : -h * slope[f];
+      work.etd[f][k] = lambda * h > 1e-9 ? (fz[f] - kEtdAtZero[f]) / lambda : -h * slope[f];
     }
   }
   for (int j = 0; j < nj; ++j) work.minv_s.col(j) *= work.sqrt_damping[j];
@@ -143,11 +146,9 @@ void damped_rates(RkWorkspace& work, int nj, const Eigen::VectorXd& v) {
 // out += c f(hL) v for etdrk4's function f: c (f(0) v + W (g_f ∘ P v))
 void add_function(RkWorkspace& work, int nj, int f, double c, const Eigen::VectorXd& v,
                   Eigen::VectorXd& out) {
-  constexpr double zero[RkWorkspace::kEtdFunctions] = {1.0,       1.0,       1.0,
-                                                       1.0 / 6.0, 1.0 / 3.0, 1.0 / 6.0};
   damped_rates(work, nj, v);
   work.p.array() *= work.etd[f].array();
-  out += (c * zero[f]) * v;
+  out += (c * kEtdAtZero[f]) * v;
   out.noalias() += c * (work.W * work.p);
 }
 
