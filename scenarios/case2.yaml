@@ -22,7 +22,7 @@ trajectory:
 
 duration: 40.0               # s
 step: 0.0025                 # integration step h, s (bench/README.md, "Step study")
-integrator: rk4              # rk4 | rk6: the fixed-step method (docs/simulation.md)
+integrator: rk4              # rk4 | rk6 | etdrk4 | exprk4 (docs/simulation.md)
 seed: 1                      # every random number comes from this
 current: [0.0, 0.0, 0.0]     # water current in Σ_I, m/s
 

@@ -98,13 +98,18 @@ void Plant::evaluate(double dt, const State& stage, const Eigen::VectorXd& aux, 
   }
 }
 
-bool Plant::joint_damping(const State& state, const Eigen::VectorXd& aux, Eigen::VectorXd& d) {
+// the servos' K_p for the joints whose torque is not clamped (a clamped torque does not depend on
+// the rate), and their integrals: τ_j = −K_p (φ̇_j − c z_j) + K_p φ̇_cmd, ż_j = φ̇_cmd − φ̇_j with
+// c = K_i/K_p = 2π f_i
+bool Plant::joint_damping(const State& state, const Eigen::VectorXd& aux, JointDamping& out) {
   if (servos_.mode() != JointServos::Mode::kVelocity) return false;
   for (int j = 0; j < model_.njoints(); ++j) {
     const double raw =
         servos_.kp()[j] * (servos_.commands()[j] - state.zeta[6 + j]) + servos_.ki()[j] * aux[j];
-    d[j] = servos_.clamp_side(j, raw) == 0 ? servos_.kp()[j] : 0.0;
+    out.d[j] = servos_.clamp_side(j, raw) == 0 ? servos_.kp()[j] : 0.0;
   }
+  out.integrals = true;
+  out.integral_ratio = servos_.integral_ratio();
   return true;
 }
 

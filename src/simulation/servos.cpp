@@ -50,7 +50,8 @@ JointServos::JointServos(const Model& model, const ActuatorSettings& settings,
     speed_limit_[j] = model.joints[j].speed_limit;
   }
   kp_ = 2.0 * std::numbers::pi * f_bw * joint_inertia;
-  ki_ = 2.0 * std::numbers::pi * f_i * kp_;
+  integral_ratio_ = 2.0 * std::numbers::pi * f_i;
+  ki_ = integral_ratio_ * kp_;
   commands_ = Eigen::VectorXd::Zero(n);
   integral_ = Eigen::VectorXd::Zero(n);
   tau_ = Eigen::VectorXd::Zero(n);

@@ -125,8 +125,9 @@ TEST_P(NoAllocation, PlantStepAllocatesNothing) {
     } else {
       plant.servos().set_torque_commands(torques);
     }
-    plant.step(1e-3,
-               k % 3 == 0 ? Integrator::rk4 : (k % 3 == 1 ? Integrator::rk6 : Integrator::etdrk4));
+    constexpr Integrator methods[] = {Integrator::rk4, Integrator::rk6, Integrator::etdrk4,
+                                      Integrator::exprk4};
+    plant.step(1e-3, methods[k % 4]);
   }
   EXPECT_EQ(g_allocations.load() - before, 0);
   EXPECT_GT(plant.sensors().measurement().tracker_time, 0.0);

@@ -484,7 +484,7 @@ TEST(ScenarioError, WrongTypes) {
   EXPECT_TRUE(fails_with(edit("dead_band: nearest", "dead_band: round"), "controller.dead_band",
                          "expected nearest, zero or edge"));
   EXPECT_TRUE(fails_with(edit("integrator: rk4", "integrator: rk5"), "integrator",
-                         "expected rk4, rk6 or etdrk4"));
+                         "expected rk4, rk6, etdrk4 or exprk4"));
   EXPECT_TRUE(fails_with(kMinimal + "sensors: 3\n", "sensors", 8, "expected a map"));
   EXPECT_TRUE(fails_with(edit("seed: 1", "seed: 1.5"), "seed",
                          "expected a non-negative integer, got '1.5'"));

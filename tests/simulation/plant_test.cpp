@@ -162,28 +162,35 @@ TEST(Plant, StepIsSixthOrderWithRk6) {
   expect_error_ratios(Integrator::rk6, 0.4 / 2048, 50.0, 80.0);  // 2⁶
 }
 
-// ETDRK4 keeps RK4's order with the servo damping taken exactly: the ratio tends to 2⁴ as h
-// shrinks, from below (Cox and Matthews' method loses some of its order on stiff problems,
-// Hochbruck and Ostermann, SIAM J. Numer. Anal. 43, 2005): better than third order (2³) here
+// The exponential methods keep RK4's order with the servos' linear part taken exactly: the ratio
+// tends to 2⁴ as h shrinks. Cox and Matthews' ETDRK4 approaches it from below (it loses some of
+// its order on stiff problems; Hochbruck and Ostermann, SIAM J. Numer. Anal. 43, 2005): better
+// than third order (2³) here. Hochbruck and Ostermann's exprk4 has stiff order 4.
 TEST(Plant, StepIsFourthOrderWithEtdrk4) {
   expect_error_ratios(Integrator::etdrk4, 0.4 / 4096, 11.0, 20.0);
 }
 
+TEST(Plant, StepIsFourthOrderWithExprk4) {
+  expect_error_ratios(Integrator::exprk4, 0.4 / 4096, 13.0, 20.0);
+}
+
 // at half the controller period the servos' stiff mode (|λ| h ≈ 3, beyond RK4's stability
-// interval) leaves RK4 far off, while etdrk4 stays close to a fine run
-TEST(Plant, Etdrk4StaysAccurateWhereTheServosLimitRk4) {
+// interval) leaves RK4 far off, while the exponential methods stay close to a fine run
+TEST(Plant, ExponentialMethodsStayAccurateWhereTheServosLimitRk4) {
   Model model = test::load_test_model("paper_uvms");
   model.effects.drag = false;
   const Eigen::VectorXd reference = actuated_run(model, Integrator::rk4, 0.4 / 4096);
   const double h = 0.025;
-  const double etd = (actuated_run(model, Integrator::etdrk4, h, false) - reference).norm();
   const double rk4 = (actuated_run(model, Integrator::rk4, h, false) - reference).norm();
-  EXPECT_LT(etd, 1e-4);
-  EXPECT_GT(rk4, 20.0 * etd);
+  for (const Integrator method : {Integrator::etdrk4, Integrator::exprk4}) {
+    const double error = (actuated_run(model, method, h, false) - reference).norm();
+    EXPECT_LT(error, 1e-4) << integrator_name(method);
+    EXPECT_GT(rk4, 20.0 * error) << integrator_name(method);
+  }
 }
 
-// with no damping declared (torque mode), etdrk4 is RK4, digit for digit
-TEST(Plant, Etdrk4WithoutDampingIsRk4) {
+// with no damping declared (torque mode), the exponential methods are RK4, digit for digit
+TEST(Plant, ExponentialMethodsWithoutDampingAreRk4) {
   const Model model = test::load_test_model("paper_uvms");
   auto run = [&](Integrator method) {
     Plant plant(model, ActuatorSettings{}, ideal_sensors(), case1_start(model), Vec3::Zero(), 1);
@@ -191,10 +198,13 @@ TEST(Plant, Etdrk4WithoutDampingIsRk4) {
     for (int k = 0; k < 50; ++k) plant.step(0.01, method);
     return plant.state();
   };
-  const State a = run(Integrator::rk4), b = run(Integrator::etdrk4);
-  EXPECT_EQ(a.zeta, b.zeta);
-  EXPECT_EQ(a.phi, b.phi);
-  EXPECT_EQ(a.r0, b.r0);
+  const State a = run(Integrator::rk4);
+  for (const Integrator method : {Integrator::etdrk4, Integrator::exprk4}) {
+    const State b = run(method);
+    EXPECT_EQ(a.zeta, b.zeta) << integrator_name(method);
+    EXPECT_EQ(a.phi, b.phi) << integrator_name(method);
+    EXPECT_EQ(a.r0, b.r0) << integrator_name(method);
+  }
 }
 
 // a step in which a servo's torque clamp switches is done again in substeps: it ends where

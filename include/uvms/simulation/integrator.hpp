@@ -28,19 +28,36 @@ enum class Integrator {
   rk4,  ///< classic Runge-Kutta, 4 stages, order 4
   rk6,  ///< Butcher's (1964), 7 stages, order 6
   /// Exponential time differencing RK4 (S. M. Cox and P. C. Matthews, "Exponential time
-  /// differencing for stiff systems", J. Comput. Phys. 176, 2002): the joints' velocity damping
-  /// that the inputs declare (StageInputs::joint_damping, the servo loops' K_p), with the mass
-  /// matrix of the step's start, is integrated exactly through its matrix functions, the rest
-  /// of the dynamics by the exponential RK4 stages; order 4, and no step limit from the servos'
-  /// stiff mode. Without declared damping it is RK4.
+  /// differencing for stiff systems", J. Comput. Phys. 176, 2002): the linear part of the joint
+  /// inputs that the inputs declare (StageInputs::joint_damping: the servo loops' K_p and their
+  /// integrals), with the mass matrix of the step's start, is integrated exactly through its
+  /// matrix functions, and with it the positions' motion; the rest of the dynamics by the
+  /// exponential RK4 stages. Order 4, and no step limit from the servos' stiff mode. Without
+  /// declared damping it is RK4.
   etdrk4,
+  /// Hochbruck and Ostermann's exponential Runge-Kutta method of stiff order 4 (SIAM J. Numer.
+  /// Anal. 43, 2005; 5 stages) with the same linear part as etdrk4, whose stages lose order
+  /// when the rest of the dynamics depends on the fast modes. Without declared damping it is RK4.
+  exprk4,
 };
 
 /// The names in scenario files and summary.json, in the enum's order.
-inline constexpr std::array<const char*, 3> kIntegratorNames = {"rk4", "rk6", "etdrk4"};
+inline constexpr std::array<const char*, 4> kIntegratorNames = {"rk4", "rk6", "etdrk4", "exprk4"};
 
-/// "rk4", "rk6" or "etdrk4".
+/// "rk4", "rk6", "etdrk4" or "exprk4".
 std::string_view integrator_name(Integrator method);
+
+/// The joints' velocity damping in an input (a servo's proportional loop, and its integral):
+///   u_(6+j) = −d_j (φ̇_j − c aux_j) + (terms whose dependence on the state is mild),
+///   and, with `integrals`, aux_dot_j = −φ̇_j + (mild terms) for every joint with d_j > 0
+/// (the auxiliary states are then the joints' rate-error integrals, naux = njoints). Integrator::
+/// etdrk4 takes this linear part exactly.
+struct JointDamping {
+  explicit JointDamping(int njoints = 0) : d(Eigen::VectorXd::Zero(njoints)) {}
+  Eigen::VectorXd d;            ///< N m s/rad per joint, each ≥ 0
+  bool integrals = false;       ///< whether aux holds the joints' rate-error integrals
+  double integral_ratio = 0.0;  ///< c ≥ 0, 1/s: the integrals' torque gain is c d_j
+};
 
 /// Inputs evaluated at every stage.
 class StageInputs {
@@ -51,12 +68,10 @@ class StageInputs {
   /// normalised) and auxiliary states `aux`. Must allocate nothing.
   virtual void evaluate(double dt, const State& stage, const Eigen::VectorXd& aux,
                         Eigen::VectorXd& u, Eigen::VectorXd& aux_dot) = 0;
-  /// The joints' velocity damping in the input at the step's start `state`, `aux`: d (N m s/rad,
-  /// njoints, each ≥ 0) such that the joint inputs are u_{6+j} = −d_j φ̇_j + terms whose
-  /// dependence on the state is mild (Integrator::etdrk4 takes the damping part exactly).
+  /// The stiff part of the joint inputs at the step's start `state`, `aux` (JointDamping).
   /// Returns false for none (the default: etdrk4 is then RK4). Must allocate nothing.
-  virtual bool joint_damping(const State& state, const Eigen::VectorXd& aux, Eigen::VectorXd& d) {
-    (void)state, (void)aux, (void)d;
+  virtual bool joint_damping(const State& state, const Eigen::VectorXd& aux, JointDamping& out) {
+    (void)state, (void)aux, (void)out;
     return false;
   }
 };
@@ -73,13 +88,19 @@ struct RkWorkspace {
   Eigen::VectorXd u[kMaxStages];         ///< the input at the stages
   Eigen::VectorXd aux;                   ///< the auxiliary states at a stage
   Eigen::VectorXd aux_dot[kMaxStages];   ///< their rates at the stages
-  /// etdrk4: the damping d and √d; with √D (Sᵀ M⁻¹ S) √D = Q Λ Qᵀ (S selects the joint rates
-  /// from ζ, D = diag(d)), W = M⁻¹ S √D Q, so that the damping L = −M⁻¹ S D Sᵀ = −W Qᵀ √D Sᵀ
-  /// and each of the step's functions f(hL) = f(0) I + W diag(etd[f]) Qᵀ √D Sᵀ
-  static constexpr int kEtdFunctions = 6;
-  Eigen::VectorXd damping, sqrt_damping, p;
-  Eigen::VectorXd etd[kEtdFunctions];
+  /// etdrk4 and exprk4 (exponential_rk.cpp): the damping declared; with √D (Sᵀ M⁻¹ S) √D = Q Λ Qᵀ (S
+  /// selects the joint rates from ζ, D = diag(d)), W = M⁻¹ S √D Q; for each mode k the 2 × 2
+  /// matrices φ_m(Z_k/2) and φ_m(Z_k), m = 1..5, in phi_half[m − 1].col(k), phi_full[m − 1]
+  /// (Eigen's column order); and the stages' scratch
+  static constexpr int kPhiMatrices = 5;
+  JointDamping damping;
+  Eigen::VectorXd sqrt_damping, p, s, alpha, beta;
+  Eigen::Matrix<double, 4, Eigen::Dynamic> F;
+  Eigen::Matrix<double, 4, Eigen::Dynamic> phi_half[kPhiMatrices], phi_full[kPhiMatrices];
   Eigen::MatrixXd W, B, minv_s;
+  Eigen::VectorXd etd_y, etd_forcing, etd_forcing_z, etd_next_z, etd_a_phi, etd_a_aux;
+  Vec3 etd_a_r0 = Vec3::Zero();
+  Eigen::Vector4d etd_a_q = Eigen::Vector4d::Zero();
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen;
 };
 

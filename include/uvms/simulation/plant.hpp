@@ -70,9 +70,8 @@ class Plant : private StageInputs {
   // rates and integrals (aux)
   void evaluate(double dt, const State& stage, const Eigen::VectorXd& aux, Eigen::VectorXd& u,
                 Eigen::VectorXd& aux_dot) override;
-  // the servos' K_p for the joints in velocity mode whose torque is not clamped at `state`
-  // (a clamped torque does not depend on the rate), for Integrator::etdrk4
-  bool joint_damping(const State& state, const Eigen::VectorXd& aux, Eigen::VectorXd& d) override;
+  // the servo loops' linear part, for Integrator::etdrk4
+  bool joint_damping(const State& state, const Eigen::VectorXd& aux, JointDamping& out) override;
 
   Model model_;
   Data data_;

@@ -90,6 +90,8 @@ class JointServos {
   const Eigen::VectorXd& torque_limits() const { return torque_limit_; }  ///< N m
   const Eigen::VectorXd& kp() const { return kp_; }                       ///< N m s/rad
   const Eigen::VectorXd& ki() const { return ki_; }                       ///< N m/rad
+  /// K_i / K_p = 2π f_i, the same for every joint, 1/s.
+  double integral_ratio() const { return integral_ratio_; }
   int size() const { return static_cast<int>(tau_.size()); }
 
  private:
@@ -97,9 +99,10 @@ class JointServos {
   Eigen::VectorXd torque_limit_;  // N m
   Eigen::VectorXd speed_limit_;   // rad/s
   Eigen::VectorXd kp_, ki_;
-  Eigen::VectorXd commands_;  // rad/s or N m
-  Eigen::VectorXd integral_;  // ∫ e dt, rad
-  Eigen::VectorXd tau_;       // N m
+  double integral_ratio_ = 0.0;  // 1/s
+  Eigen::VectorXd commands_;     // rad/s or N m
+  Eigen::VectorXd integral_;     // ∫ e dt, rad
+  Eigen::VectorXd tau_;          // N m
   std::vector<bool> saturated_;
 };
 
