@@ -88,8 +88,8 @@ struct RkWorkspace {
   Eigen::VectorXd u[kMaxStages];         ///< the input at the stages
   Eigen::VectorXd aux;                   ///< the auxiliary states at a stage
   Eigen::VectorXd aux_dot[kMaxStages];   ///< their rates at the stages
-  /// etdrk4 and exprk4 (exponential_rk.cpp): the damping declared; with √D (Sᵀ M⁻¹ S) √D = Q Λ Qᵀ (S
-  /// selects the joint rates from ζ, D = diag(d)), W = M⁻¹ S √D Q; for each mode k the 2 × 2
+  /// etdrk4 and exprk4 (exponential_rk.cpp): the damping declared; with √D (Sᵀ M⁻¹ S) √D = Q Λ Qᵀ
+  /// (S selects the joint rates from ζ, D = diag(d)), W = M⁻¹ S √D Q; for each mode k the 2 × 2
   /// matrices φ_m(Z_k/2) and φ_m(Z_k), m = 1..5, in phi_half[m − 1].col(k), phi_full[m − 1]
   /// (Eigen's column order); and the stages' scratch
   static constexpr int kPhiMatrices = 5;
