@@ -10,8 +10,10 @@
 #include "uvms/control/kinematic_controller.hpp"
 #include "uvms/control/rac_controller.hpp"
 #include "uvms/control/trajectory.hpp"
+#include "uvms/estimation/eskf_driver.hpp"
 #include "uvms/kinematics/kinematics.hpp"
 #include "uvms/math/rotation.hpp"
+#include "uvms/simulation/navigation_sensors.hpp"
 #include "uvms/simulation/plant.hpp"
 
 namespace uvms {
@@ -102,6 +104,99 @@ void count_events(const ControlEvents& e, RunStatus& status) {
   status.ik_unconverged_ticks += e.ik_unconverged;
 }
 
+// the filter's settings: the noise the scenario's sensors have (the filter is told the truth
+// about its sensors), the start and the gate from `estimator`
+EskfSettings eskf_settings(const Scenario& sc, const Model& plant_model) {
+  const ImuSettings& imu = sc.navigation.imu;
+  const DepthSettings& depth = sc.navigation.depth;
+  const DvlSettings& dvl = sc.navigation.dvl;
+  const EstimatorSettings& e = sc.estimator;
+  EskfSettings s;
+  s.gravity = plant_model.environment.gravity;
+  s.gyro_noise_density = imu.gyro_noise_density;
+  s.gyro_bias_walk = imu.gyro_bias_walk;
+  s.accel_noise_density = imu.accel_noise_density;
+  s.accel_bias_walk = imu.accel_bias_walk;
+  s.imu_rate_hz = imu.rate_hz;
+  s.position_noise = sc.sensors.position_noise;
+  s.attitude_noise = sc.sensors.attitude_noise;
+  s.dvl_noise = dvl.noise;
+  s.dvl_position = dvl.position;
+  s.dvl_rotation = dvl.rotation;
+  // the pressure noise and the quantization's uniform error (res² / 12), as depth
+  const double rho_g = depth.water_density * plant_model.environment.gravity.norm();
+  s.depth_noise =
+      std::sqrt(depth.noise * depth.noise + depth.resolution * depth.resolution / 12.0) / rho_g;
+  s.surface_z = depth.surface_z;
+  s.gate_probability = e.gate_probability;
+  s.initial_position_sigma = e.initial_position_sigma;
+  s.initial_velocity_sigma = e.initial_velocity_sigma;
+  s.initial_attitude_sigma = e.initial_attitude_sigma;
+  s.initial_gyro_bias_sigma = e.initial_gyro_bias_sigma;
+  s.initial_accel_bias_sigma = e.initial_accel_bias_sigma;
+  return s;
+}
+
+// The navigation sensors beside the plant, and the filter between them and the controller
+// (issue 15). Built only when a navigation sensor is on or the estimator is the filter: the
+// plant, its tracker and its generator are untouched either way.
+class Navigation {
+ public:
+  Navigation(const Scenario& sc, const Plant& plant)
+      : sensors_(plant.model(), sc.navigation, sc.seed, sc.step),
+        acceleration_(plant),
+        eskf_(sc.estimator.type == EstimatorSettings::Type::kEskf),
+        driver_(eskf_settings(sc, plant.model())),
+        fused_(plant.sensors().measurement()) {
+    // the first samples at t = 0; the filter starts at the first tracker frame, at rest
+    const Measurement& m = plant.sensors().measurement();
+    sensors_.sample(plant.time(), plant.state(), acceleration_.start(), acceleration_.end());
+    if (eskf_) {
+      driver_.reset(plant.time(), m.base_position, Vec3::Zero(),
+                    Eigen::Quaterniond(rpy_to_matrix(m.base_rpy)));
+      // the first frame is the start: not an update as well
+      driver_.feed(plant.time(), sensors_.imu(), nullptr, sensors_.dvl(), sensors_.depth());
+    }
+  }
+
+  // after each plant step
+  void step(const Plant& plant) {
+    acceleration_.update(plant);
+    sensors_.sample(plant.time(), plant.state(), acceleration_.start(), acceleration_.end());
+    if (eskf_) feed(plant);
+  }
+
+  // what the controller sees: the tracker's measurement, or the filter's pose and velocity
+  // in its place (the encoders as they are)
+  const Measurement& measurement(const Plant& plant) {
+    const Measurement& m = plant.sensors().measurement();
+    if (!eskf_) return m;
+    const Eskf& f = driver_.filter();
+    fused_.t = m.t;
+    fused_.tracker_time = m.t;
+    fused_.new_tracker_sample = true;
+    fused_.base_position = f.position();
+    fused_.base_rpy = matrix_to_rpy(f.attitude().toRotationMatrix());
+    fused_.base_velocity.head<3>() = f.velocity();
+    fused_.base_velocity.tail<3>() = f.angular_velocity();
+    fused_.joint_angles = m.joint_angles;
+    fused_.joint_velocities = m.joint_velocities;
+    return fused_;
+  }
+
+ private:
+  void feed(const Plant& plant) {
+    driver_.feed(plant.time(), sensors_.imu(), &plant.sensors().measurement(), sensors_.dvl(),
+                 sensors_.depth());
+  }
+
+  NavigationSensors sensors_;
+  PlantAcceleration acceleration_;
+  bool eskf_;
+  EskfDriver driver_;
+  Measurement fused_;
+};
+
 void apply(Plant& plant, const ControlCommand& cmd) {
   plant.thrusters().set_voltages(cmd.voltages);
   if (cmd.joint_torque) {
@@ -151,6 +246,11 @@ RunLog run_scenario(const Scenario& sc, Controller& controller, const ProgressFn
              sc.duration, T, rows, sc.bands.late_after);
   RunStatus status;
   Data truth(plant.model());  // the true tips, for the log
+  // the navigation sensors and the estimator, when the scenario has them
+  std::unique_ptr<Navigation> navigation;
+  if (sc.navigation.any_enabled() || sc.estimator.type == EstimatorSettings::Type::kEskf) {
+    navigation = std::make_unique<Navigation>(sc, plant);
+  }
 
   // the commands computed and waiting for the computation delay to pass, oldest first: a ring
   // of as many as can be in flight (delay / T + 1), each slot sized by its first command
@@ -175,7 +275,9 @@ RunLog run_scenario(const Scenario& sc, Controller& controller, const ProgressFn
       const int k = static_cast<int>(n / steps_per_tick);
       const ControlCommand* maybe = nullptr;
       try {
-        maybe = &controller.update(plant.sensors().measurement(), k, t);
+        const Measurement& m =
+            navigation ? navigation->measurement(plant) : plant.sensors().measurement();
+        maybe = &controller.update(m, k, t);
       } catch (const std::exception& e) {
         stop_run(status, RunStatus::Outcome::kControllerError, t,
                  "the controller failed at tick " + std::to_string(k) + " (t = " + format_time(t) +
@@ -214,6 +316,7 @@ RunLog run_scenario(const Scenario& sc, Controller& controller, const ProgressFn
         break;
       }
       plant.step(h, sc.integrator);
+      if (navigation) navigation->step(plant);
       ++status.steps;
       const std::vector<bool>& clamped = plant.servos().saturated();
       for (int j = 0; j < sc.model.njoints(); ++j) {

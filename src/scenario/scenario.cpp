@@ -60,7 +60,11 @@ const std::map<std::string, std::vector<std::string>>& schema() {
   static const std::map<std::string, std::vector<std::string>> maps = {
       {"",
        {"name", "description", "model", "initial_state", "trajectory", "duration", "step",
-        "integrator", "seed", "current", "controller", "actuators", "sensors", "bands"}},
+        "integrator", "seed", "current", "controller", "actuators", "sensors", "estimator",
+        "bands"}},
+      {"estimator",
+       {"type", "gate_probability", "initial_position_sigma", "initial_velocity_sigma",
+        "initial_attitude_sigma", "initial_gyro_bias_sigma", "initial_accel_bias_sigma"}},
       {"initial_state",
        {"base_position", "base_rpy", "base_rpy_deg", "joint_angles", "joint_angles_deg"}},
       {"trajectory", {"time_law", "start", "duration", "displacement"}},
@@ -80,7 +84,16 @@ const std::map<std::string, std::vector<std::string>>& schema() {
        {"thruster_time_constant", "dead_band", "servo_bandwidth_hz", "servo_integral_hz"}},
       {"sensors",
        {"tracker_rate_hz", "tracker_latency", "position_noise", "attitude_noise",
-        "encoder_resolution", "velocity_filter_hz"}},
+        "encoder_resolution", "velocity_filter_hz", "tracker_dropouts", "imu", "depth", "dvl"}},
+      {"sensors.imu",
+       {"enabled", "rate_hz", "latency", "gyro_noise_density", "gyro_bias_walk",
+        "accel_noise_density", "accel_bias_walk", "gyro_bias", "accel_bias"}},
+      {"sensors.depth",
+       {"enabled", "rate_hz", "latency", "noise", "resolution", "water_density",
+        "atmospheric_pressure", "atmospheric_offset", "surface_z"}},
+      {"sensors.dvl",
+       {"enabled", "rate_hz", "latency", "noise", "position", "rpy", "rpy_deg", "bottom_z",
+        "min_altitude", "max_altitude", "dropouts"}},
       {"bands",
        {"base_position", "base_attitude", "tip_position", "tip_position_late", "late_after"}},
   };
@@ -449,14 +462,147 @@ void read_actuators(const Reader& r, const Field& root, ActuatorSettings& a) {
   read_optional(r, f, "servo_integral_hz", a.servo_integral_hz, Sign::kNonNegative);
 }
 
+// a per-axis setting: one number for all three axes, or a list of three
+void read_per_axis(const Reader& r, const Field& f, const std::string& key, Vec3& out, Sign sign) {
+  const std::optional<Field> c = r.find(f, key);
+  if (!c) return;
+  if (c->node->is_sequence()) {
+    out = r.read_vec3(*c, sign);
+  } else {
+    out = Vec3::Constant(r.read_number(*c, sign));
+  }
+}
+
+// time windows: a list of [t0, t1] (s), each 0 <= t0 < t1
+void read_windows(const Reader& r, const Field& f, const std::string& key,
+                  std::vector<std::array<double, 2>>& out) {
+  const std::optional<Field> c = r.find(f, key);
+  if (!c) return;
+  out.clear();
+  if (c->node->is_null()) return;
+  if (!c->node->is_sequence()) {
+    r.fail(*c, "expected a list of time windows [t0, t1] (s), got " + detail::describe(*c->node));
+  }
+  for (const Field& item : r.elements(*c)) {
+    if (!item.node->is_sequence() || item.node->size() != 2) {
+      r.fail(item, "expected a time window [t0, t1] of two numbers (s), got " +
+                       detail::describe(*item.node));
+    }
+    const Eigen::VectorXd w = r.read_vector(item, 2, Sign::kNonNegative);
+    if (!(w[0] < w[1])) {
+      r.fail(item, "a window [t0, t1] needs t0 < t1, got [" + format_number(w[0]) + ", " +
+                       format_number(w[1]) + "]");
+    }
+    out.push_back({w[0], w[1]});
+  }
+}
+
 void read_sensors(const Reader& r, const Field& root, SensorSettings& s) {
   const Field f = optional_map(r, root, "sensors");
+  read_windows(r, f, "tracker_dropouts", s.tracker_dropouts);
   read_optional(r, f, "tracker_rate_hz", s.tracker_rate_hz, Sign::kPositive);
   read_optional(r, f, "tracker_latency", s.tracker_latency, Sign::kNonNegative);
   read_optional(r, f, "position_noise", s.position_noise, Sign::kNonNegative);
   read_optional(r, f, "attitude_noise", s.attitude_noise, Sign::kNonNegative);
   read_optional(r, f, "encoder_resolution", s.encoder_resolution, Sign::kNonNegative);
   read_optional(r, f, "velocity_filter_hz", s.velocity_filter_hz, Sign::kNonNegative);
+}
+
+// the navigation sensors: sensors.imu, sensors.depth, sensors.dvl (all off by default)
+void read_navigation(const Reader& r, const Field& root, const Model& model,
+                     NavigationSettings& n) {
+  const Field sensors = optional_map(r, root, "sensors");
+
+  const Field imu = optional_map(r, sensors, "imu");
+  ImuSettings& i = n.imu;
+  if (auto c = r.find(imu, "enabled")) i.enabled = r.read_bool(*c);
+  read_optional(r, imu, "rate_hz", i.rate_hz, Sign::kPositive);
+  read_optional(r, imu, "latency", i.latency, Sign::kNonNegative);
+  read_per_axis(r, imu, "gyro_noise_density", i.gyro_noise_density, Sign::kNonNegative);
+  read_per_axis(r, imu, "gyro_bias_walk", i.gyro_bias_walk, Sign::kNonNegative);
+  read_per_axis(r, imu, "accel_noise_density", i.accel_noise_density, Sign::kNonNegative);
+  read_per_axis(r, imu, "accel_bias_walk", i.accel_bias_walk, Sign::kNonNegative);
+  read_per_axis(r, imu, "gyro_bias", i.gyro_bias, Sign::kAny);
+  read_per_axis(r, imu, "accel_bias", i.accel_bias, Sign::kAny);
+
+  const Field depth = optional_map(r, sensors, "depth");
+  DepthSettings& d = n.depth;
+  d.water_density = model.environment.fluid_density;
+  if (auto c = r.find(depth, "enabled")) d.enabled = r.read_bool(*c);
+  read_optional(r, depth, "rate_hz", d.rate_hz, Sign::kPositive);
+  read_optional(r, depth, "latency", d.latency, Sign::kNonNegative);
+  read_optional(r, depth, "noise", d.noise, Sign::kNonNegative);
+  read_optional(r, depth, "resolution", d.resolution, Sign::kNonNegative);
+  read_optional(r, depth, "water_density", d.water_density, Sign::kPositive);
+  read_optional(r, depth, "atmospheric_pressure", d.atmospheric_pressure, Sign::kNonNegative);
+  read_optional(r, depth, "atmospheric_offset", d.atmospheric_offset);
+  read_optional(r, depth, "surface_z", d.surface_z);
+
+  const Field dvl = optional_map(r, sensors, "dvl");
+  DvlSettings& v = n.dvl;
+  if (auto c = r.find(dvl, "enabled")) v.enabled = r.read_bool(*c);
+  read_optional(r, dvl, "rate_hz", v.rate_hz, Sign::kPositive);
+  read_optional(r, dvl, "latency", v.latency, Sign::kNonNegative);
+  read_optional(r, dvl, "noise", v.noise, Sign::kNonNegative);
+  if (auto c = r.find(dvl, "position")) v.position = r.read_vec3(*c);
+  if (auto rpy = r.read_angles(dvl, "rpy", 3)) v.rotation = rpy_to_matrix(Vec3(*rpy));
+  if (auto c = r.find(dvl, "bottom_z")) {
+    v.has_bottom = true;
+    v.bottom_z = r.read_number(*c);
+  }
+  read_optional(r, dvl, "min_altitude", v.min_altitude, Sign::kNonNegative);
+  read_optional(r, dvl, "max_altitude", v.max_altitude, Sign::kPositive);
+  if (v.min_altitude > v.max_altitude) {
+    r.fail(at(r, dvl, r.find(dvl, "min_altitude") ? "min_altitude" : "max_altitude"),
+           "min_altitude (" + format_number(v.min_altitude) + " m) must not exceed max_altitude (" +
+               format_number(v.max_altitude) + " m)");
+  }
+  read_windows(r, dvl, "dropouts", v.dropouts);
+}
+
+void read_estimator(const Reader& r, const Field& root, const Scenario& sc, EstimatorSettings& e) {
+  const Field f = optional_map(r, root, "estimator");
+  if (auto c = r.find(f, "type")) {
+    e.type = r.read_enum<EstimatorSettings::Type>(*c, EstimatorSettings::kTypeNames);
+    if (e.type == EstimatorSettings::Type::kEskf && !sc.navigation.imu.enabled) {
+      r.fail(*c, "the eskf estimator propagates on the IMU: set sensors.imu.enabled: true");
+    }
+  }
+  if (auto c = r.find(f, "gate_probability")) {
+    e.gate_probability = r.read_number(*c, Sign::kNonNegative);
+    if (!(e.gate_probability < 1.0)) {
+      r.fail(*c, "must lie in [0, 1) (0: no gating), got " + format_number(e.gate_probability));
+    }
+  }
+  read_optional(r, f, "initial_position_sigma", e.initial_position_sigma, Sign::kPositive);
+  read_optional(r, f, "initial_velocity_sigma", e.initial_velocity_sigma, Sign::kPositive);
+  read_optional(r, f, "initial_attitude_sigma", e.initial_attitude_sigma, Sign::kPositive);
+  read_optional(r, f, "initial_gyro_bias_sigma", e.initial_gyro_bias_sigma, Sign::kPositive);
+  read_optional(r, f, "initial_accel_bias_sigma", e.initial_accel_bias_sigma, Sign::kPositive);
+}
+
+// each navigation sensor's samples per step and in flight, bounded as the tracker's are
+void check_navigation_rates(const Reader& r, const Field& root, const Scenario& s) {
+  const Field sensors = at(r, root, "sensors");
+  const auto check = [&](const char* name, double rate, double latency) {
+    const Field f = at(r, sensors, name);
+    if (rate * s.step > kMaxTrackerSamplesPerStep) {
+      r.fail(at(r, f, "rate_hz"), "at most " + format_number(kMaxTrackerSamplesPerStep) +
+                                      " samples per integration step: must be <= " +
+                                      format_number(kMaxTrackerSamplesPerStep / s.step) +
+                                      " Hz with the step " + format_number(s.step) + " s, got " +
+                                      format_number(rate));
+    }
+    if (std::floor(latency * rate) >= kMaxTrackerSamplesInFlight) {
+      r.fail(at(r, f, "latency"), "at most " + format_number(kMaxTrackerSamplesInFlight) +
+                                      " samples in flight: latency x rate must be below it, got " +
+                                      format_number(latency * rate));
+    }
+  };
+  const NavigationSettings& n = s.navigation;
+  check("imu", n.imu.rate_hz, n.imu.latency);
+  check("depth", n.depth.rate_hz, n.depth.latency);
+  check("dvl", n.dvl.rate_hz, n.dvl.latency);
 }
 
 void read_bands(const Reader& r, const Field& root, Bands& b) {
@@ -621,9 +767,12 @@ Scenario read_scenario(const Reader& r, const Field& root, const std::string& so
   read_actuators(r, root, s.actuators);
   read_deprecated_dead_band(r, root, s);
   read_sensors(r, root, s.sensors);
+  read_navigation(r, root, s.model, s.navigation);
+  read_estimator(r, root, s, s.estimator);
   read_bands(r, root, s.bands);
 
   check_timing(r, root, s, overridden);
+  check_navigation_rates(r, root, s);
   check_thrusters(r, root, s);
   check_reach(r, root, s);
   return s;
@@ -644,6 +793,20 @@ nlohmann::ordered_json to_json_list(const Eigen::VectorXd& v) {
 
 nlohmann::ordered_json to_json_list(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 nlohmann::ordered_json to_json_list(const Vec6& v) { return to_json_list(Eigen::VectorXd(v)); }
+
+nlohmann::ordered_json dvl_to_json(const DvlSettings& d) {
+  nlohmann::ordered_json j = {{"enabled", d.enabled},
+                              {"rate_hz", d.rate_hz},
+                              {"latency", d.latency},
+                              {"noise", d.noise},
+                              {"position", to_json_list(d.position)},
+                              {"rpy", to_json_list(matrix_to_rpy(d.rotation))}};
+  if (d.has_bottom) j["bottom_z"] = d.bottom_z;
+  j["min_altitude"] = d.min_altitude;
+  j["max_altitude"] = d.max_altitude;
+  j["dropouts"] = d.dropouts;
+  return j;
+}
 
 }  // namespace
 
@@ -763,7 +926,37 @@ std::string scenario_to_json(const Scenario& s) {
         {"position_noise", s.sensors.position_noise},
         {"attitude_noise", s.sensors.attitude_noise},
         {"encoder_resolution", s.sensors.encoder_resolution},
-        {"velocity_filter_hz", s.sensors.velocity_filter_hz}}},
+        {"velocity_filter_hz", s.sensors.velocity_filter_hz},
+        {"tracker_dropouts", s.sensors.tracker_dropouts},
+        {"imu",
+         {{"enabled", s.navigation.imu.enabled},
+          {"rate_hz", s.navigation.imu.rate_hz},
+          {"latency", s.navigation.imu.latency},
+          {"gyro_noise_density", to_json_list(s.navigation.imu.gyro_noise_density)},
+          {"gyro_bias_walk", to_json_list(s.navigation.imu.gyro_bias_walk)},
+          {"accel_noise_density", to_json_list(s.navigation.imu.accel_noise_density)},
+          {"accel_bias_walk", to_json_list(s.navigation.imu.accel_bias_walk)},
+          {"gyro_bias", to_json_list(s.navigation.imu.gyro_bias)},
+          {"accel_bias", to_json_list(s.navigation.imu.accel_bias)}}},
+        {"depth",
+         {{"enabled", s.navigation.depth.enabled},
+          {"rate_hz", s.navigation.depth.rate_hz},
+          {"latency", s.navigation.depth.latency},
+          {"noise", s.navigation.depth.noise},
+          {"resolution", s.navigation.depth.resolution},
+          {"water_density", s.navigation.depth.water_density},
+          {"atmospheric_pressure", s.navigation.depth.atmospheric_pressure},
+          {"atmospheric_offset", s.navigation.depth.atmospheric_offset},
+          {"surface_z", s.navigation.depth.surface_z}}},
+        {"dvl", dvl_to_json(s.navigation.dvl)}}},
+      {"estimator",
+       {{"type", name_of(s.estimator.type, EstimatorSettings::kTypeNames)},
+        {"gate_probability", s.estimator.gate_probability},
+        {"initial_position_sigma", s.estimator.initial_position_sigma},
+        {"initial_velocity_sigma", s.estimator.initial_velocity_sigma},
+        {"initial_attitude_sigma", s.estimator.initial_attitude_sigma},
+        {"initial_gyro_bias_sigma", s.estimator.initial_gyro_bias_sigma},
+        {"initial_accel_bias_sigma", s.estimator.initial_accel_bias_sigma}}},
       {"bands",
        {{"base_position", s.bands.base_position},
         {"base_attitude", s.bands.base_attitude},

@@ -21,6 +21,14 @@ void check(bool ok, const char* what) {
   if (!ok) throw std::invalid_argument(std::string("Sensors: ") + what);
 }
 
+// whether t lies in one of the windows [t0, t1)
+bool in_windows(const std::vector<std::array<double, 2>>& windows, double t) {
+  for (const auto& w : windows) {
+    if (t >= w[0] && t < w[1]) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 Sensors::Sensors(const Model& model, const SensorSettings& settings, std::uint64_t seed)
@@ -36,6 +44,10 @@ Sensors::Sensors(const Model& model, const SensorSettings& settings, std::uint64
   check(std::isfinite(settings.encoder_resolution) && settings.encoder_resolution >= 0.0,
         "encoder_resolution must be finite and >= 0");
   check(!std::isnan(settings.velocity_filter_hz), "velocity_filter_hz must not be NaN");
+  for (const auto& w : settings.tracker_dropouts) {
+    check(std::isfinite(w[0]) && std::isfinite(w[1]) && w[0] < w[1],
+          "each tracker_dropouts window [t0, t1) needs finite t0 < t1");
+  }
   period_ = 1.0 / settings.tracker_rate_hz;
   alpha_ = settings.velocity_filter_hz > 0.0
                ? -std::expm1(-2.0 * std::numbers::pi * settings.velocity_filter_hz * period_)
@@ -110,6 +122,11 @@ void Sensors::take_tracker_sample(double t_sample, const Vec3& r0, const Eigen::
     measurement_.base_rpy = s.rpy;
   }
 
+  // a frame taken while the tracker has lost the vehicle never shows (its noise was drawn)
+  if (!settings_.tracker_dropouts.empty() && in_windows(settings_.tracker_dropouts, t_sample)) {
+    return;
+  }
+
   assert(queue_count_ < static_cast<int>(queue_.size()));
   queue_[(queue_head_ + queue_count_) % static_cast<int>(queue_.size())] = s;
   ++queue_count_;
@@ -134,12 +151,20 @@ void Sensors::show(const TrackerSample& s) {
 
   // velocity: difference with the previous shown sample, then the low-pass filter
   if (shown_ > 0) {
+    // after a dropout the frames are further apart than one period
+    double dt = period_, alpha = alpha_;
+    if (s.t - last_shown_.t > 1.5 * period_) {
+      dt = s.t - last_shown_.t;
+      alpha = settings_.velocity_filter_hz > 0.0
+                  ? -std::expm1(-2.0 * std::numbers::pi * settings_.velocity_filter_hz * dt)
+                  : 1.0;
+    }
     Vec6 raw;
-    raw.head<3>() = (s.position - last_shown_.position) / period_;
+    raw.head<3>() = (s.position - last_shown_.position) / dt;
     Vec3 rpy_rate;
-    for (int i = 0; i < 3; ++i) rpy_rate[i] = wrap_angle(s.rpy[i] - last_shown_.rpy[i]) / period_;
+    for (int i = 0; i < 3; ++i) rpy_rate[i] = wrap_angle(s.rpy[i] - last_shown_.rpy[i]) / dt;
     raw.tail<3>().noalias() = S_psi(s.rpy) * rpy_rate;
-    filtered_ += alpha_ * (raw - filtered_);
+    filtered_ += alpha * (raw - filtered_);
     measurement_.base_velocity = filtered_;
   }
   last_shown_ = s;

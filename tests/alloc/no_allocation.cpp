@@ -19,6 +19,8 @@
 #include "uvms/dynamics/forward_dynamics.hpp"
 #include "uvms/dynamics/inverse_dynamics.hpp"
 #include "uvms/dynamics/mass_matrix.hpp"
+#include "uvms/estimation/eskf.hpp"
+#include "uvms/estimation/eskf_driver.hpp"
 #include "uvms/hydrodynamics/external_forces.hpp"
 #include "uvms/kinematics/kinematics.hpp"
 #include "uvms/momentum/momentum.hpp"
@@ -27,6 +29,7 @@
 #include "uvms/scenario/runner.hpp"
 #include "uvms/scenario/scenario.hpp"
 #include "uvms/simulation/integrator.hpp"
+#include "uvms/simulation/navigation_sensors.hpp"
 #include "uvms/simulation/plant.hpp"
 #include "uvms/simulation/thrusters.hpp"
 
@@ -132,6 +135,53 @@ TEST_P(NoAllocation, PlantStepAllocatesNothing) {
   EXPECT_EQ(g_allocations.load() - before, 0);
   EXPECT_GT(plant.sensors().measurement().tracker_time, 0.0);
   EXPECT_GT(plant.refined_steps(), 0);
+}
+
+// the navigation sensors, the plant's acceleration they need, and the error-state filter's
+// propagation and updates, after construction
+TEST_P(NoAllocation, NavigationSensorsAndEskfAllocateNothing) {
+  const Model model = test::load_test_model(GetParam());
+  std::mt19937 rng(32);
+  const State initial = test::random_state(model, rng, 0.1);
+  SensorSettings tracker;
+  tracker.tracker_dropouts = {{0.1, 0.15}};
+  Plant plant(model, ActuatorSettings{}, tracker, initial, Vec3::Zero(), 7);
+  const auto nthrusters = static_cast<Eigen::Index>(model.thrusters.size());
+  plant.thrusters().set_voltages(Eigen::VectorXd::Constant(nthrusters, 2.0));
+  NavigationSettings nav;
+  nav.imu.enabled = nav.depth.enabled = nav.dvl.enabled = true;
+  nav.imu.rate_hz = 400.0;
+  nav.imu.latency = 0.01;
+  nav.dvl.position = Vec3(0.2, 0.0, 0.1);
+  nav.dvl.dropouts = {{0.05, 0.1}};
+  const double h = 1e-3;
+  NavigationSensors sensors(plant.model(), nav, 7, h);
+  PlantAcceleration acc(plant);
+  EskfSettings es;
+  es.dvl_position = nav.dvl.position;
+  EskfDriver driver(es);
+  driver.reset(0.0, initial.r0, initial.zeta.head<3>(), initial.q0);
+  Eskf& filter = driver.filter();
+  sensors.sample(0.0, plant.state(), acc.start(), acc.end());
+
+  const long before = g_allocations.load();
+  for (int k = 1; k <= 300; ++k) {
+    if (k % 50 == 0) {
+      plant.thrusters().set_voltages(Eigen::VectorXd::Constant(nthrusters, k % 100 ? 2.5 : -2.0));
+    }
+    plant.step(h);
+    acc.update(plant);
+    sensors.sample(plant.time(), plant.state(), acc.start(), acc.end());
+    driver.feed(plant.time(), sensors.imu(), &plant.sensors().measurement(), sensors.dvl(),
+                sensors.depth());
+    // and the filter's own calls
+    filter.propagate(Vec3(0.01, 0.0, 0.0), Vec3(0.0, 0.0, -9.81), 1e-4);
+    filter.update_pose(plant.state().r0, Vec3(0.0, 0.0, 0.0));
+    filter.update_dvl(Vec3(0.0, 0.0, 0.0));
+    filter.update_depth(plant.state().r0.z());
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_GT(driver.pose_updates() + driver.dvl_updates() + driver.depth_updates(), 0);
 }
 
 TEST_P(NoAllocation, RunLogAppendAllocatesNothing) {

@@ -216,6 +216,43 @@ TEST(Sensors, SameSeedGivesIdenticalMeasurementsAndAnotherSeedDoesNot) {
   EXPECT_TRUE(differs);
 }
 
+TEST(Sensors, TrackerDropoutsLoseTheirFramesAndNothingElse) {
+  // frames taken in [0.5, 0.8) never show: the last frame before is held; the frames after are
+  // those of a tracker without the dropout, noise and all (the draws go on); the velocity
+  // estimate differences across the gap over its true length
+  const Model model = test::load_test_model("paper_uvms");
+  SensorSettings plain;
+  plain.velocity_filter_hz = 0.0;  // the raw difference
+  SensorSettings lossy = plain;
+  lossy.tracker_dropouts = {{0.5, 0.8}};
+  SensorSettings ideal = lossy;
+  ideal.position_noise = ideal.attitude_noise = 0.0;
+  Sensors a(model, plain, 3), b(model, lossy, 3), c(model, ideal, 3);
+  const Vec3 v(0.1, -0.05, 0.02), omega = Vec3::Zero();
+  for (int k = 0; k <= 1200; ++k) {
+    const double t = k * 1e-3;
+    const State state = moving(model, t, v, omega);
+    a.sample(t, state);
+    b.sample(t, state);
+    c.sample(t, state);
+    const Measurement &ma = a.measurement(), &mb = b.measurement(), &mc = c.measurement();
+    if (t >= 0.5 && t < 0.8) {
+      EXPECT_FALSE(mb.new_tracker_sample) << t;
+      EXPECT_LT(mb.tracker_time, 0.5);
+      EXPECT_GT(mb.tracker_time, 0.5 - 1.0 / 60.0 - 1e-9);
+    } else {
+      EXPECT_EQ(ma.tracker_time, mb.tracker_time) << t;
+      EXPECT_EQ(ma.base_position, mb.base_position) << t;
+      EXPECT_EQ(ma.base_rpy, mb.base_rpy) << t;
+    }
+    // the first frame after the gap: the true velocity, from the difference over the gap
+    if (t > 0.8 && mc.new_tracker_sample && mc.tracker_time < 0.8 + 1.0 / 60.0) {
+      EXPECT_LT((mc.base_velocity.head<3>() - v).norm(), 1e-9) << t;
+      EXPECT_LT(mc.base_velocity.tail<3>().norm(), 1e-12) << t;
+    }
+  }
+}
+
 TEST(Sensors, RejectsBadSettings) {
   const Model model = test::load_test_model("paper_uvms");
   SensorSettings s;
@@ -226,6 +263,9 @@ TEST(Sensors, RejectsBadSettings) {
   EXPECT_THROW(Sensors(model, s, 1), std::invalid_argument);
   s = SensorSettings{};
   s.tracker_latency = -0.1;
+  EXPECT_THROW(Sensors(model, s, 1), std::invalid_argument);
+  s = SensorSettings{};
+  s.tracker_dropouts = {{1.0, 1.0}};
   EXPECT_THROW(Sensors(model, s, 1), std::invalid_argument);
 }
 

@@ -7,6 +7,7 @@
 /// (docs/scenario_format.md); the built-in `case1` and `case2` (scenarios/*.yaml) are the paper's
 /// two experiments.
 
+#include <array>
 #include <cstdint>
 #include <numbers>
 #include <string>
@@ -27,6 +28,22 @@ struct Bands {
   double tip_position = -1.0;       ///< max abs error per axis over the whole run, m
   double tip_position_late = -1.0;  ///< max abs error per axis for t ≥ late_after, m
   double late_after = 20.0;         ///< s
+};
+
+/// What the controller's vehicle pose and velocity come from (scenario key `estimator`).
+struct EstimatorSettings {
+  /// `tracker`: the pose tracker's frames and their filtered differences (the paper's setting,
+  /// design §5); `eskf`: the error-state Kalman filter of estimation/eskf.hpp fusing the IMU,
+  /// the tracker, the DVL and the depth sensor (needs sensors.imu.enabled).
+  enum class Type { kTracker, kEskf };
+  static constexpr std::array<const char*, 2> kTypeNames = {"tracker", "eskf"};
+  Type type = Type::kTracker;
+  double gate_probability = 0.9999;        ///< χ² gate of each update; 0 = none
+  double initial_position_sigma = 0.01;    ///< m
+  double initial_velocity_sigma = 0.01;    ///< m/s
+  double initial_attitude_sigma = 0.01;    ///< rad
+  double initial_gyro_bias_sigma = 0.002;  ///< rad/s
+  double initial_accel_bias_sigma = 0.02;  ///< m/s²
 };
 
 /// A whole experiment (docs/scenario_format.md lists every key, its default and its checks).
@@ -64,6 +81,10 @@ struct Scenario {
   ControllerSettings controller;
   ActuatorSettings actuators;
   SensorSettings sensors;
+  /// The navigation sensors (IMU, depth, DVL), keys sensors.imu, sensors.depth, sensors.dvl;
+  /// all off by default.
+  NavigationSettings navigation;
+  EstimatorSettings estimator;
   /// Water current in Σ_I, m/s: the scenario's `current`, or the model's when the scenario omits
   /// it; copied into model.environment.current.
   Vec3 current = Vec3::Zero();

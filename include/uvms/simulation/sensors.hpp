@@ -17,12 +17,19 @@
 /// exactly at the tracker rate, y ← y + (1 − e^{−2π f_c Δt}) (raw − y), starting from y = 0
 /// (≤ 0 Hz: the raw difference). Zero until two samples have shown.
 ///
+/// Dropouts: a frame taken inside one of tracker_dropouts' windows [t0, t1) never shows; the
+/// measurement holds the last frame that showed (new_tracker_sample stays false, tracker_time
+/// says how old it is), and the velocity estimate differences the frames on either side of the
+/// gap over their true time step. The very first frame is held from the start even when it
+/// falls in a dropout (the controller always has a pose).
+///
 /// Encoders: the true joint angles quantized to encoder_resolution (round to nearest; 0 =
 /// exact) and the true joint rates (the servo reports them), at every sample() call.
 ///
 /// Randomness: one std::mt19937_64 seeded by `seed`, six normal draws per tracker sample in the
-/// order x, y, z, roll, pitch, yaw (drawn even when σ = 0), so equal seeds give bit-identical
-/// measurements.
+/// order x, y, z, roll, pitch, yaw (drawn even when σ = 0, and for frames lost in a dropout),
+/// so equal seeds give bit-identical measurements. The navigation sensors
+/// (navigation_sensors.hpp) have generators of their own and do not touch this one.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
