@@ -143,10 +143,11 @@ CheckReport make_report(const Model& loaded, const std::string& source) {
   rep.center_of_mass = mr / rep.total.mass;
   if (rep.total.volume > 0.0) rep.center_of_buoyancy = vb / rep.total.volume;
 
-  // trim: the gravity and buoyancy moment about the vehicle CoM (f_grav is about the origin)
+  // trim: the gravity and buoyancy moment about the vehicle CoM (f_grav is about its frame
+  // origin r_0, where the CoM is)
   Vec6 w = Vec6::Zero();
   for (int i = 0; i < model.nbodies(); ++i) w += data.bodies[i].f_grav;
-  rep.trim_moment = w.tail<3>() - data.bodies[0].r.cross(w.head<3>());
+  rep.trim_moment = w.tail<3>() - data.bodies[0].r_rel.cross(w.head<3>());
   rep.trimmed = rep.trim_moment.norm() < kTrimTolerance;
   return rep;
 }

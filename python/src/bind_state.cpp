@@ -81,7 +81,8 @@ void bind_state(nb::module_& m) {
 
   nb::class_<BodyDataRef>(m, "BodyData",
                           "One body's quantities in Σ_I after the algorithms ran (read-only "
-                          "views into its Data)")
+                          "views into its Data); the wrenches f_drag, f_grav, f_ext are "
+                          "[force; moment] about the vehicle's frame origin r_0")
       .def_prop_ro("R", [](const BodyDataRef& r) { return matrix_view(r.bd->R, r.owner, false); })
       .def_prop_ro("p", [](const BodyDataRef& r) { return vector_view(r.bd->p, r.owner, false); })
       .def_prop_ro("r", [](const BodyDataRef& r) { return vector_view(r.bd->r, r.owner, false); })

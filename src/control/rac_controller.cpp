@@ -160,8 +160,11 @@ const ControlCommand& RacController::update(const Measurement& m, int /*k*/, dou
     // a vehicle that was already station-keeping before k = 0 holds the thrust that cancels
     // the model's gravity and buoyancy
     if (settings_.rac.start_trimmed) {
+      // (f_grav is about r_0; the thrust is kept about the inertial origin, as s is)
       last_thrust_about_origin_.setZero();
       for (const BodyData& bd : data_.bodies) last_thrust_about_origin_ -= bd.f_grav;
+      last_thrust_about_origin_.tail<3>() +=
+          data_.bodies[0].p.cross(Vec3(last_thrust_about_origin_.head<3>()));
     }
   }
 

@@ -1,4 +1,23 @@
-// Inverse dynamics (eq. 13) by recursive Newton-Euler with the per-body Kirchhoff equations.
+// Inverse dynamics (eq. 13) by recursive Newton-Euler with the per-body Kirchhoff equations,
+// every moment about the vehicle's frame origin r_0 (lever arms from BodyData's *_rel positions,
+// so that nothing depends on where the vehicle is) and the added mass acting on the velocity
+// relative to the water (docs/physics.md, "Water current").
+//
+// Water current, per body (v_c uniform and constant in Σ_I, ṙ_r = ṙ − v_c the CoM's velocity
+// relative to the water, M_A = R M_a Rᵀ, I_A = R I_a Rᵀ). The frame moving with the water is
+// inertial, and forces and moments are the same in it; there the fluid is at rest far away and its
+// impulse is P = M_A ṙ_r, L = I_A ω (about the CoM), so Kirchhoff gives the fluid's force and
+// moment on the body as F_A = −dP/dt and N_A = −dL/dt − ṙ_r × P (moment about the CoM, which moves
+// at ṙ_r in that frame). With dṙ_r/dt = r̈ (v_c constant) and d(M_A x)/dt = M_A ẋ + ω × (M_A x) −
+// M_A (ω × x) (M_A turns with the body):
+//   F_A = −[M_A r̈ + ω × (M_A ṙ_r) − M_A (ω × ṙ_r)],
+//   N_A = −[I_A ω̇ + ω × (I_A ω) + ṙ_r × (M_A ṙ_r)].
+// The body's own m r̈ and I ω̇ + ω × (I ω) added, and since the m E₃ part of M_T = m E₃ + M_A gives
+// ω × (m x) − m (ω × x) = 0 and x × (m x) = 0 for any x, M_A may be M_T in the velocity products:
+//   F = M_T r̈ + ω × (M_T ṙ_r) − M_T (ω × ṙ_r),  N = I_T ω̇ + ω × (I_T ω) + ṙ_r × (M_T ṙ_r),
+// which is design §3's pair with ṙ_r for ṙ in the velocity products (Fossen 2011, §10.3:
+// M_A ν̇_r + C_A(ν_r) ν_r, and ν̇_r = ν̇ when written in Σ_I). A hull at rest in a current feels
+// the Munk moment (M_A ṙ_r) × ṙ_r.
 #include "uvms/dynamics/inverse_dynamics.hpp"
 
 #include "../math/lazy_cross.hpp"
@@ -16,7 +35,7 @@ namespace {
 template <bool kAtRest, class Derived>
 [[gnu::always_inline]] inline void base_acceleration(const Eigen::MatrixBase<Derived>& zeta_dot,
                                                      BodyData& bd) {
-  const Vec3 c = bd.r - bd.p;
+  const Vec3 c = bd.r_rel - bd.p_rel;
   if constexpr (kAtRest) {
     bd.omega_dot.setZero();
     bd.a = bd.omega.cross(bd.omega.cross(c));
@@ -32,21 +51,23 @@ template <bool kAtRest>
                                                      BodyData& bd) {
   bd.omega_dot = parent.omega_dot + bd.qd * detail::lazy_cross(parent.omega, bd.k);
   if constexpr (!kAtRest) bd.omega_dot += qdd * bd.k;
-  const Vec3 pp = bd.p - parent.r;  // joint point from the parent's CoM
+  const Vec3 pp = bd.p_rel - parent.r_rel;  // joint point from the parent's CoM
   const Vec3 a_p =
       parent.a + parent.omega_dot.cross(pp) + parent.omega.cross(parent.omega.cross(pp));
-  const Vec3 c = bd.r - bd.p;
+  const Vec3 c = bd.r_rel - bd.p_rel;
   bd.a = a_p + bd.omega_dot.cross(c) + bd.omega.cross(bd.omega.cross(c));
 }
 
-// bd.f: the wrench, about the inertial origin, that makes the body move as it does, minus the
-// external forces if asked:
-// F = M_T r̈ + ω × (M_T ṙ) − M_T (ω × ṙ), N = I_T ω̇ + ω × (I_T ω) + ṙ × (M_T ṙ) (Munk moment)
-[[gnu::always_inline]] inline void body_wrench(BodyData& bd, bool include_external) {
-  const Vec3 h = bd.M_T * bd.v;
-  Vec3 F = bd.M_T * (bd.a - bd.omega.cross(bd.v)) + bd.omega.cross(h);
-  Vec3 N = bd.I_T * bd.omega_dot + bd.omega.cross(bd.I_T * bd.omega) + bd.v.cross(h);
-  N += bd.r.cross(F);
+// bd.f: the wrench, about r_0, that makes the body move as it does, minus the external forces if
+// asked, with ṙ_r = ṙ − v_c the CoM's velocity relative to the water:
+// F = M_T r̈ + ω × (M_T ṙ_r) − M_T (ω × ṙ_r), N = I_T ω̇ + ω × (I_T ω) + ṙ_r × (M_T ṙ_r) (Munk)
+[[gnu::always_inline]] inline void body_wrench(const Vec3& v_c, BodyData& bd,
+                                               bool include_external) {
+  const Vec3 v_r = bd.v - v_c;
+  const Vec3 h = bd.M_T * v_r;
+  Vec3 F = bd.M_T * (bd.a - bd.omega.cross(v_r)) + bd.omega.cross(h);
+  Vec3 N = bd.I_T * bd.omega_dot + bd.omega.cross(bd.I_T * bd.omega) + v_r.cross(h);
+  N += bd.r_rel.cross(F);
   if (include_external) {
     F -= bd.f_ext.head<3>();
     N -= bd.f_ext.tail<3>();
@@ -62,11 +83,10 @@ template <bool kAtRest>
   return bd.S.head<3>().dot(bd.f.head<3>()) + bd.S.tail<3>().dot(bd.f.tail<3>());
 }
 
-// the vehicle's rows of u: force, and moment about r_0
+// the vehicle's rows of u: force, and moment about r_0 (the point every wrench is about)
 [[gnu::always_inline]] inline void base_rows(const BodyData& base, Eigen::VectorXd& tau) {
-  const Vec3 f = base.f.head<3>();
-  tau.head<3>() = f;
-  tau.segment<3>(3) = base.f.tail<3>() - base.p.cross(f);
+  tau.head<3>() = base.f.head<3>();
+  tau.segment<3>(3) = base.f.tail<3>();
 }
 
 // the pass: forward, accelerations of the vehicle, then of each link from its parent, and the
@@ -76,13 +96,14 @@ template <bool kAtRest>
 void recursive_pass(const Model& model, Data& data,
                     const Eigen::Ref<const Eigen::VectorXd>& zeta_dot, bool include_external,
                     Eigen::VectorXd& out) {
+  const Vec3& v_c = model.environment.current;
   base_acceleration<kAtRest>(zeta_dot, data.bodies[0]);
-  body_wrench(data.bodies[0], include_external);
+  body_wrench(v_c, data.bodies[0], include_external);
   for (int j = 0; j < model.njoints(); ++j) {
     const int i = model.joints[j].body;
     link_acceleration<kAtRest>(kAtRest ? 0.0 : zeta_dot[6 + j], data.bodies[model.bodies[i].parent],
                                data.bodies[i]);
-    body_wrench(data.bodies[i], include_external);
+    body_wrench(v_c, data.bodies[i], include_external);
   }
   for (int j = model.njoints() - 1; j >= 0; --j) {
     const int i = model.joints[j].body;

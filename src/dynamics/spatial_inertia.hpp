@@ -1,19 +1,24 @@
 #pragma once
-// A body's spatial inertia about the inertial origin from its M_T, I_T and CoM, shared by the
-// mass matrix and the articulated-body forward dynamics. Internal header.
+// A body's spatial inertia about the vehicle's frame origin r_0 from its M_T, I_T and CoM, shared
+// by the mass matrix and the articulated-body forward dynamics. Internal header.
+//
+// Why r_0 and not the inertial origin: I_T − r̃ M_T r̃ holds m |r|² terms which the algorithms then
+// cancel against each other; about a point |r| = 1 km away they are 10⁶ times the body's own
+// inertia, and M and ζ̇ lost 10⁻⁸ of their value to rounding (docs/physics.md). About r_0 the lever
+// arms are the robot's own size wherever it is.
 
 #include "../math/lazy_cross.hpp"
 #include "uvms/model/data.hpp"
 
 namespace uvms::detail {
 
-// a body's spatial inertia about the inertial origin, [[M_T, −M_T r̃], [r̃ M_T, I_T − r̃ M_T r̃]]
+// a body's spatial inertia about r_0, [[M_T, −M_T r̃], [r̃ M_T, I_T − r̃ M_T r̃]] with r = r_i − r_0
 // (the CoM velocity is ṙ = v_O − r̃ ω), written block by block into I. With G = M_T r̃ (M_T is
 // symmetric, so r̃ M_T = −Gᵀ), all in columns: G's column c is M_T (r × e_c), and column c of
 // I_T − r̃ G is I_T's minus r × (G's column c). (Nothing is copied to be updated in parts: a
 // copy stored whole and read back in parts stalls the store-to-load forwarding.)
 [[gnu::always_inline]] inline void spatial_inertia(const BodyData& bd, Mat6& I) {
-  const Vec3& r = bd.r;
+  const Vec3& r = bd.r_rel;
   const Mat3& M = bd.M_T;
   Mat3 G;
   G.col(0) = r.z() * M.col(1) - r.y() * M.col(2);

@@ -1,4 +1,5 @@
-// Drag, gravity and buoyancy on every body (eq. 9-12), as wrenches about the inertial origin.
+// Drag, gravity and buoyancy on every body (eq. 9-12), as wrenches about the vehicle's frame origin
+// r_0 (lever arms from BodyData's *_rel positions: nothing here depends on where the vehicle is).
 #include "uvms/hydrodynamics/external_forces.hpp"
 
 #include <cassert>
@@ -25,12 +26,12 @@ namespace {
   const Environment& env = model.environment;
   const Effects& fx = model.effects;
 
-  // gravity m g at the CoM, buoyancy −ρ V g at the CoB (eq. 11-12); both along g, so
-  // r × m g − b × ρ V g = (m r − ρ V b) × g
+  // gravity m g at the CoM, buoyancy −ρ V g at the CoB (eq. 11-12); both along g, so about r_0
+  // (r − r_0) × m g − (b − r_0) × ρ V g = (m (r − r_0) − ρ V (b − r_0)) × g
   const double m = fx.gravity ? body.mass : 0.0;
   const double rho_V = fx.buoyancy ? env.fluid_density * body.volume : 0.0;
   const Vec3 F_grav = (m - rho_V) * env.gravity;
-  const Vec3 N_grav = (m * bd.r - rho_V * bd.b).cross(env.gravity);
+  const Vec3 N_grav = (m * bd.r_rel - rho_V * bd.b_rel).cross(env.gravity);
 
   // drag from the velocity relative to the water, applied at the frame origin (the vehicle's
   // CoM, or a link's joint point): a link's strip integrals directly in Σ_I with its axis R ê,
@@ -48,7 +49,7 @@ namespace {
     } else {
       detail::strip_forces(sf, sf.e, bc.length, env.fluid_density * bc.strip, F_drag, n);
     }
-    N_drag = n + detail::lazy_cross(bd.p, F_drag);
+    N_drag = n + detail::lazy_cross(bd.p_rel, F_drag);
   }
   // written from the 3-vectors (a 6-vector stored in halves and reloaded whole stalls the
   // store-to-load forwarding)
@@ -83,17 +84,19 @@ Vec6 resultant_external_wrench(const Model& model, const Data& data) {
   detail::check_data("resultant_external_wrench", model, data);
   Vec6 w = Vec6::Zero();
   for (int i = 0; i < model.nbodies(); ++i) w += data.bodies[i].f_ext;
+  // about r_0, then about the inertial origin: N_O = N + r_0 × F
+  w.tail<3>() += data.bodies[0].p.cross(Vec3(w.head<3>()));
   return w;
 }
 
 double drag_power(const Model& model, const Data& data) {
   detail::check_data("drag_power", model, data);
-  // power of a wrench about the origin: f · (velocity of the point at the origin) + n · ω
+  // power of a wrench about r_0: f · (velocity of the body's point at r_0) + n · ω
   double P = 0.0;
   for (int i = 0; i < model.nbodies(); ++i) {
     const BodyData& bd = data.bodies[i];
-    const Vec3 v_origin = bd.v_p - model.environment.current - bd.omega.cross(bd.p);
-    P += bd.f_drag.head<3>().dot(v_origin) + bd.f_drag.tail<3>().dot(bd.omega);
+    const Vec3 v_O = bd.v_p - model.environment.current - bd.omega.cross(bd.p_rel);
+    P += bd.f_drag.head<3>().dot(v_O) + bd.f_drag.tail<3>().dot(bd.omega);
   }
   return P;
 }

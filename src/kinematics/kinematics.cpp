@@ -1,4 +1,7 @@
-// Kinematics of the tree (eq. 1-3, 6-7), everything in Σ_I.
+// Kinematics of the tree (eq. 1-3, 6-7), everything in Σ_I. Every position is formed relative to
+// the vehicle's frame origin r_0 first (p_rel, r_rel, b_rel) and every lever arm taken from those,
+// so that the velocities and all the dynamics downstream do not depend on where the vehicle is;
+// the absolute positions are accumulated alongside, from the parent's.
 #include "uvms/kinematics/kinematics.hpp"
 
 #include <Eigen/Geometry>
@@ -17,9 +20,12 @@ namespace {
 // the vehicle: frame origin at r_0, attitude from the unit quaternion
 [[gnu::always_inline]] inline void base_pose(const Body& body, const State& state, BodyData& bd) {
   bd.R = state.q0.toRotationMatrix();
+  bd.p_rel.setZero();
+  bd.r_rel.noalias() = bd.R * body.com;
+  bd.b_rel.noalias() = bd.R * body.cob;
   bd.p = state.r0;
-  bd.r.noalias() = state.r0 + bd.R * body.com;
-  bd.b.noalias() = state.r0 + bd.R * body.cob;
+  bd.r = state.r0 + bd.r_rel;
+  bd.b = state.r0 + bd.b_rel;
 }
 
 // link j: joint frame fixed in the parent, link frame turned by φ about the axis; c, s are
@@ -28,7 +34,11 @@ namespace {
                                              double sign, double c, double s,
                                              const BodyData& parent, BodyData& bd) {
   const Mat3 R_joint = parent.R * joint.origin_R;
-  bd.p.noalias() = parent.p + parent.R * joint.origin_xyz;
+  // the absolute positions from the parent's, the relative ones likewise (each from data written
+  // long before: a vector just stored in parts and read back whole stalls the store forwarding)
+  const Vec3 dp = parent.R * joint.origin_xyz;
+  bd.p_rel.noalias() = parent.p_rel + dp;
+  bd.p.noalias() = parent.p + dp;
   if (kind == 3) {
     // Rodrigues: Rot(a, φ) = c E₃ + s ã + (1 − c) a aᵀ
     const Vec3& a = joint.axis;
@@ -45,9 +55,12 @@ namespace {
     bd.R.col(a) = c * R_joint.col(a) + sk * R_joint.col(b);
     bd.R.col(b) = c * R_joint.col(b) - sk * R_joint.col(a);
   }
-  bd.r.noalias() = bd.p + bd.R * body.com;
-  bd.b.noalias() = bd.p + bd.R * body.cob;
-  bd.S.head<3>() = bd.p.cross(bd.k);
+  const Vec3 dr = bd.R * body.com, db = bd.R * body.cob;
+  bd.r_rel.noalias() = parent.p_rel + dp + dr;
+  bd.b_rel.noalias() = parent.p_rel + dp + db;
+  bd.r.noalias() = parent.p + dp + dr;
+  bd.b.noalias() = parent.p + dp + db;
+  bd.S.head<3>() = detail::lazy_cross(Vec3(parent.p_rel + dp), bd.k);
   bd.S.tail<3>() = bd.k;
 }
 
@@ -55,15 +68,15 @@ namespace {
 [[gnu::always_inline]] inline void base_velocity(const Eigen::VectorXd& zeta, BodyData& bd) {
   bd.omega = zeta.segment<3>(3);
   bd.v_p = zeta.head<3>();
-  bd.v = bd.v_p + detail::lazy_cross(bd.omega, bd.r - bd.p);
+  bd.v = bd.v_p + detail::lazy_cross(bd.omega, bd.r_rel - bd.p_rel);
 }
 
 // eq. 6-7 for one link: the joint point moves with the parent, the CoM with the link
 [[gnu::always_inline]] inline void link_velocity(double qd, const BodyData& parent, BodyData& bd) {
   bd.qd = qd;
   bd.omega = parent.omega + bd.k * qd;
-  bd.v_p = parent.v + detail::lazy_cross(parent.omega, bd.p - parent.r);
-  bd.v = bd.v_p + detail::lazy_cross(bd.omega, bd.r - bd.p);
+  bd.v_p = parent.v + detail::lazy_cross(parent.omega, bd.p_rel - parent.r_rel);
+  bd.v = bd.v_p + detail::lazy_cross(bd.omega, bd.r_rel - bd.p_rel);
 }
 
 // the joint angles' sines and cosines, eight at a time (one AVX-512 vector, two AVX ones)

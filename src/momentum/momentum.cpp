@@ -80,13 +80,15 @@ void momentum_matrices(const Model& model, Data& data) {
 
 const Vec6& momentum(const Model& model, Data& data) {
   detail::check_data("momentum", model, data);
+  // μ about r_0 from the lever arms r_i − r_0, then about the inertial origin: μ + r_0 × η
   Vec3 eta = Vec3::Zero(), mu = Vec3::Zero();
   for (int i = 0; i < model.nbodies(); ++i) {
     const BodyData& bd = data.bodies[i];
     const Vec3 h = bd.M_T * bd.v;
     eta += h;
-    mu += bd.I_T * bd.omega + bd.r.cross(h);
+    mu += bd.I_T * bd.omega + bd.r_rel.cross(h);
   }
+  mu += data.bodies[0].p.cross(eta);
   data.s << eta, mu;
   return data.s;
 }

@@ -110,23 +110,30 @@ TEST_P(DynamicsOnModel, ForwardDynamicsOfAnIndefiniteInertiaIsNaN) {
 
 // the momentum theorem ties eq. 8 to eq. 13: ṡ (a 5-point finite difference of s along the
 // simulated motion) equals the resultant external wrench about the inertial origin, with drag,
-// gravity, buoyancy, thrust and joint torques all acting
+// gravity, buoyancy, thrust and joint torques all acting. In a current the fluid's impulse is
+// the water's own: the theorem holds in the frame moving with the water (inertial, as the current
+// is uniform and constant), so s is taken there, of the motion seen from the water (positions
+// r − v_c t, velocities ṙ − v_c, the frames' origins together at t = 0), in a still-water model
 TEST_P(DynamicsOnModel, MomentumRateEqualsExternalWrench) {
   Model model = test::load_test_model(GetParam());
   model.environment.current = Vec3(0.1, 0.05, -0.02);
-  Data data(model);
+  Model still = model;
+  still.environment.current.setZero();
+  Data data(model), still_data(still);
   RkWorkspace work(model);
   std::mt19937 rng(23);
   auto momentum_at = [&](const State& s) {
-    forward_kinematics(model, data, s);
-    forward_velocities(model, data, s);
-    body_inertias(model, data);
-    return Vec6(momentum(model, data));
+    forward_kinematics(still, still_data, s);
+    forward_velocities(still, still_data, s);
+    body_inertias(still, still_data);
+    return Vec6(momentum(still, still_data));
   };
-  // s after time t, by RK4 with a fine step (backwards for negative t)
+  // s seen from the water after time t, by RK4 with a fine step (backwards for negative t)
   auto momentum_after = [&](State s, const Eigen::VectorXd& u, double t) {
     const int steps = 10;
     for (int k = 0; k < steps; ++k) rk4_step(model, data, work, s, u, t / steps);
+    s.r0 -= t * model.environment.current;
+    s.zeta.head<3>() -= model.environment.current;
     return momentum_at(s);
   };
   for (int n = 0; n < 10; ++n) {

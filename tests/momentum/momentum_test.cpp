@@ -39,7 +39,9 @@ TEST_P(MomentumOnModel, ClosedFormsEqualSumOverBodies) {
   }
 }
 
-// s = Σ I_c S ζ: C = I_c,0 S_0 and D's columns are I_c,j S_j (composite inertias about the origin)
+// s = X Σ I_c S ζ: C = X I_c,0 and D's columns are X I_c,j S_j, with the composite inertias and
+// the motion subspaces about r_0 and X = [[E₃, 0], [r̃_0, E₃]] moving a momentum from about r_0 to
+// about the inertial origin (μ_O = μ + r_0 × η)
 TEST_P(MomentumOnModel, ClosedFormsEqualCompositeInertias) {
   const Model model = test::load_test_model(GetParam());
   Data data(model);
@@ -47,13 +49,13 @@ TEST_P(MomentumOnModel, ClosedFormsEqualCompositeInertias) {
   for (int n = 0; n < 50; ++n) {
     const State s = test::random_state(model, rng);
     evaluate(model, data, s);
-    Mat6 S0 = Mat6::Identity();
-    S0.topRightCorner<3, 3>() = skew(data.bodies[0].p);
-    EXPECT_LT(test::relative_error(data.bodies[0].I_c * S0, data.C), 1e-12);
+    Mat6 X = Mat6::Identity();
+    X.bottomLeftCorner<3, 3>() = skew(data.bodies[0].p);
+    EXPECT_LT(test::relative_error(X * data.bodies[0].I_c, data.C), 1e-12);
     for (int j = 0; j < model.njoints(); ++j) {
       const BodyData& bd = data.bodies[model.joints[j].body];
       // roundoff relative to the momentum matrices' scale (the columns of light links are small)
-      EXPECT_LT((bd.I_c * bd.S - data.D.col(j)).norm(), 1e-13 * data.C.norm());
+      EXPECT_LT((X * bd.I_c * bd.S - data.D.col(j)).norm(), 1e-13 * data.C.norm());
     }
   }
 }

@@ -3,12 +3,14 @@
 /// Forward dynamics of eq. 13: ζ̇ = M(q)⁻¹ (u − N(q, ζ) ζ − f_D), by two algorithms that
 /// cross-check each other (tests/dynamics):
 ///   - forward_dynamics: the articulated-body algorithm (Featherstone 1983) with every spatial
-///     quantity about the inertial origin in Σ_I, so that no frame transforms are needed between
-///     bodies. O(n), and it never forms M. The one the plant integrates.
+///     quantity in Σ_I about the vehicle's frame origin r_0, so that no frame transforms are
+///     needed between bodies and nothing depends on where the vehicle is. O(n), and it never
+///     forms M. The one the plant integrates.
 ///   - forward_dynamics_crba: the mass matrix by the composite-rigid-body algorithm, the bias by
 ///     the recursive Newton-Euler pass at ζ̇ = 0, and M's tree LᵀDL factorization. For callers
 ///     that also want M or the bias.
-/// Both include added mass (in the bodies' spatial inertias) and drag, gravity and buoyancy
+/// Both include added mass (in the bodies' spatial inertias; its velocity products act on the
+/// velocity relative to the water, model.environment.current) and drag, gravity and buoyancy
 /// (in the bias).
 ///
 /// Every function here checks its arguments in every build type and throws

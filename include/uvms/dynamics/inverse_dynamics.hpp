@@ -1,9 +1,11 @@
 #pragma once
 /// \file
 /// Inverse dynamics (eq. 13) by recursive Newton-Euler over the tree, with the per-body
-/// Kirchhoff equations of design §3 in Σ_I (added mass inside, Munk moment included):
-///   F_i = M_T r̈_i + ω_i × (M_T ṙ_i) − M_T (ω_i × ṙ_i),
-///   N_i = I_T ω̇_i + ω_i × (I_T ω_i) + ṙ_i × (M_T ṙ_i),
+/// Kirchhoff equations of design §3 in Σ_I (added mass inside, Munk moment included), with
+/// ṙ_r,i = ṙ_i − v_c the CoM's velocity relative to the water (v_c = model.environment.current,
+/// uniform and constant; docs/physics.md, "Water current"):
+///   F_i = M_T r̈_i + ω_i × (M_T ṙ_r,i) − M_T (ω_i × ṙ_r,i),
+///   N_i = I_T ω̇_i + ω_i × (I_T ω_i) + ṙ_r,i × (M_T ṙ_r,i),
 /// minus drag, gravity and buoyancy. Base rows: u_0 = [f_0; τ_0], τ_0 about r_0, Σ_I.
 ///
 /// Every function here checks its arguments in every build type and throws

@@ -14,8 +14,9 @@
 
 namespace uvms {
 
-/// Body poses in Σ_I: ^I R_i, frame origins p_i, centres of mass r_i and of buoyancy, joint axes
-/// k_i, the joint motion subspaces about the inertial origin and every arm's end-tip pose
+/// Body poses in Σ_I: ^I R_i, frame origins p_i, centres of mass r_i and of buoyancy (and the
+/// three relative to r_0, formed so: BodyData), joint axes k_i, the joint motion subspaces about
+/// r_0 and every arm's end-tip pose
 /// (p_e = p_n + R_n tip of the arm's last link; the end-tip attitude is the last link's frame).
 /// Reads state.phi (njoints) and the base pose; throws for a wrong size of state.phi.
 void forward_kinematics(const Model& model, Data& data, const State& state);

@@ -12,21 +12,33 @@
 namespace uvms {
 
 /// Per-body quantities, all in Σ_I unless the name says otherwise.
+///
+/// Reference point. The spatial quantities (S, I_c, the wrenches f_drag, f_grav, f_ext and f, the
+/// articulated-body quantities) are about the vehicle's frame origin r_0 (its CoM), not about the
+/// inertial origin, and the dynamics take every lever arm from the *_rel positions below, which
+/// are formed relative to r_0 from the start: so nothing the dynamics compute (M, the bias, ζ̇,
+/// u) depends on where the vehicle is, to the last bit (an inertia formed about a point 10 km
+/// away would carry m |r|² terms that cancel in double precision, docs/physics.md). The absolute
+/// positions p, r, b are kept for the callers that want them. A wrench [F; N_0] about r_0 is
+/// [F; N_0 + r_0 × F] about the inertial origin (resultant_external_wrench returns that).
 struct BodyData {
   // forward_kinematics
   Mat3 R = Mat3::Identity();  ///< ^I R_i: body frame orientation
   Vec3 p = Vec3::Zero();      ///< frame origin (joint point p_i for a link, r_0 for the base), m
   Vec3 r = Vec3::Zero();      ///< r_i: centre of mass, m
   Vec3 b = Vec3::Zero();      ///< centre of buoyancy, m
+  Vec3 p_rel = Vec3::Zero();  ///< p − r_0, formed without p's round-off, m
+  Vec3 r_rel = Vec3::Zero();  ///< r_i − r_0, likewise, m
+  Vec3 b_rel = Vec3::Zero();  ///< centre of buoyancy − r_0, likewise, m
   Vec3 k = Vec3::Zero();      ///< k_i: joint axis (links), unit
-  Vec6 S = Vec6::Zero();      ///< joint motion subspace at the inertial origin: [p_i × k_i; k_i]
+  Vec6 S = Vec6::Zero();      ///< joint motion subspace about r_0: [(p_i − r_0) × k_i; k_i]
 
   // body_inertias
   Mat3 M_T = Mat3::Zero();  ///< m E₃ + R M_a Rᵀ (eq. 4-5), kg
   Mat3 I_T = Mat3::Zero();  ///< R (I + I_a) Rᵀ about the CoM (eq. 4-5), kg m²
   // mass_matrix
-  /// composite spatial inertia of the subtree about the origin, [linear; angular]: the sum of
-  /// the bodies' [[M_T, −M_T r̃], [r̃ M_T, I_T − r̃ M_T r̃]]
+  /// composite spatial inertia of the subtree about r_0, [linear; angular]: the sum of the
+  /// bodies' [[M_T, −M_T ρ̃], [ρ̃ M_T, I_T − ρ̃ M_T ρ̃]] with ρ = r_rel = r_i − r_0
   Mat6 I_c = Mat6::Zero();
 
   // forward_velocities
@@ -35,7 +47,7 @@ struct BodyData {
   Vec3 v_p = Vec3::Zero();    ///< velocity of the frame origin, m/s
   double qd = 0.0;            ///< φ̇ of the joint that moves the body (links), rad/s
 
-  // external_forces: drag, gravity and buoyancy on the body, about the inertial origin
+  // external_forces: drag, gravity and buoyancy on the body, about r_0 (the vehicle's CoM)
   Vec6 f_drag = Vec6::Zero();
   Vec6 f_grav = Vec6::Zero();  ///< gravity and buoyancy together
   Vec6 f_ext = Vec6::Zero();   ///< f_drag + f_grav
@@ -43,16 +55,17 @@ struct BodyData {
   // inverse_dynamics
   Vec3 omega_dot = Vec3::Zero();  ///< ω̇_i
   Vec3 a = Vec3::Zero();          ///< r̈_i
-  Vec6 f = Vec6::Zero();          ///< wrench the parent transmits to the subtree, about the origin
+  Vec6 f = Vec6::Zero();          ///< wrench the parent transmits to the subtree, about r_0
 
-  // forward_dynamics (articulated bodies), about the origin, [linear; angular]
+  // forward_dynamics (articulated bodies), about r_0, [linear; angular], in the frame moving with
+  // the water (velocities relative to the water: docs/physics.md, "Water current")
   Mat6 I_A = Mat6::Zero();  ///< articulated inertia of the subtree
   Vec6 p_A = Vec6::Zero();  ///< its bias wrench (velocity products, minus external forces)
   Vec6 c = Vec6::Zero();    ///< velocity-product acceleration φ̇ (V_parent × S) (links)
   Vec6 U = Vec6::Zero();    ///< I_A S (links)
   double D = 0.0;           ///< Sᵀ I_A S (links)
   double u_A = 0.0;         ///< joint input minus Sᵀ p_A (links)
-  Vec6 A = Vec6::Zero();    ///< spatial acceleration [v̇_O; ω̇] of the point at the origin
+  Vec6 A = Vec6::Zero();    ///< spatial acceleration [v̇_O; ω̇] of the body's point at r_0
 };
 
 /// Constants of one body that the step functions would otherwise recompute on every call,
