@@ -55,4 +55,14 @@ arms:
   return text;
 }
 
+Model vehicle_in_ideal_fluid() {
+  Model model = load_test_model("paper_uvms");
+  model.bodies.resize(1);
+  model.joints.clear();
+  model.arms.clear();
+  model.reference_angles.resize(0);
+  model.effects.drag = model.effects.gravity = model.effects.buoyancy = false;
+  return model;
+}
+
 }  // namespace uvms::test

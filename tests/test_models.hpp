@@ -20,4 +20,8 @@ std::vector<std::string> test_model_names();
 /// nesting follows the model (a 2000-joint chain nests 2000 bodies in MJCF).
 std::string chain_model_yaml(int njoints);
 
+/// The paper's vehicle alone (no arms) in ideal fluid: added mass on, drag, gravity and buoyancy
+/// off (the single-body tests of Kirchhoff's equations).
+Model vehicle_in_ideal_fluid();
+
 }  // namespace uvms::test

@@ -261,12 +261,7 @@ INSTANTIATE_TEST_SUITE_P(AllModels, DynamicsOnModel, ::testing::ValuesIn(test::t
 // a single body in ideal fluid, translating without turning: Kirchhoff's equations give the
 // Munk moment (M_T v) × v, which turns it (I_T ω̇ = (M_T v) × v at ω = 0)
 TEST(SingleBody, MunkMomentTurnsATranslatingBody) {
-  Model model = test::load_test_model("paper_uvms");
-  model.bodies.resize(1);
-  model.joints.clear();
-  model.arms.clear();
-  model.reference_angles.resize(0);
-  model.effects.drag = model.effects.gravity = model.effects.buoyancy = false;
+  Model model = test::vehicle_in_ideal_fluid();
   Data data(model);
   State s(model);
   s.q0 = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized()));

@@ -116,12 +116,7 @@ INSTANTIATE_TEST_SUITE_P(AllModels, InvarianceOnModel,
 // Holding the hull still takes the opposite moment; let go, it starts to turn at
 // ω̇_z = N_A,z / (I_zz + I_a,zz) without translating. Drag, gravity and buoyancy are off.
 TEST(SingleBody, MunkMomentTurnsAHullAtRestInAnObliqueCurrent) {
-  Model model = test::load_test_model("paper_uvms");
-  model.bodies.resize(1);
-  model.joints.clear();
-  model.arms.clear();
-  model.reference_angles.resize(0);
-  model.effects.drag = model.effects.gravity = model.effects.buoyancy = false;
+  Model model = test::vehicle_in_ideal_fluid();
   const double m11 = 10.0, m22 = 80.0, m33 = 90.0;
   model.bodies[0].added_mass = Vec3(m11, m22, m33).asDiagonal();
   const double U = 0.4, beta = 0.5;
