@@ -116,8 +116,6 @@ struct ExpTableau {
   Coefficient b[5];
 };
 
-constexpr double kSixth = 1.0 / 6.0;
-
 // Cox and Matthews' ETDRK4 (J. Comput. Phys. 176, 2002), its third stage c = e^(hA/2) a +
 // h/2 φ1(hA/2) (2 N_b − N_n) written in this form by e^(z/2) φ1(z/2) = 2 φ1(z) − φ1(z/2)
 constexpr ExpTableau kCoxMatthews = {4,
