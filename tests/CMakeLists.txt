@@ -22,7 +22,8 @@ if(TARGET uvms_app)
 endif()
 gtest_discover_tests(uvms_tests DISCOVERY_TIMEOUT 60)
 
-# The allocation test replaces the global operator new, so it is its own program.
+# The allocation test replaces the allocator (malloc, or operator new under ASan), so it is its
+# own program.
 add_executable(uvms_alloc_tests ${CMAKE_CURRENT_SOURCE_DIR}/alloc/no_allocation.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/test_models.cpp)
 target_include_directories(uvms_alloc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -6,14 +6,17 @@
 // so) the servos' rate-error integrals z, obeys ẇ = A w + N(w, x) with the linear operator
 // declared at the step's start (JointDamping: u_(6+j) = −d_j (φ̇_j − c z_j) + …, ż_j = −φ̇_j + …):
 //   A (ζ, z) = (−M⁻¹ S D (Sᵀ ζ − c z), −E Sᵀ ζ),
-// M the mass matrix of the step's start, S the selector of the joint rates in ζ, D = diag(d) and
-// E the selector of the damped joints. With √D (Sᵀ M⁻¹ S) √D = Q Λ Qᵀ, W = M⁻¹ S √D Q and the
+// M the mass matrix where it was built (below), S the selector of the joint rates in ζ, D = diag(d)
+// and E the selector of the damped joints. With √D (Sᵀ M⁻¹ S) √D = Q Λ Qᵀ, W = M⁻¹ S √D Q and the
 // modal coordinates p = Qᵀ √D Sᵀ ζ, s = Qᵀ √D z, A = X Yᵀ with Yᵀ w = (p, s) and
 //   X (α, β) = (W (c β − α), −√D⁺ Q α),
 // and Yᵀ X is block diagonal: mode k's 2 × 2 block is [[−λ_k, c λ_k], [−1, 0]] (p_k's damping
 // λ_k and its integral's restoring term, r̈ + λ ṙ + c λ r = 0). Any f(hA) = f(0) I + h X F(Z) Yᵀ
 // with F(z) = (f(z) − f(0))/z and Z = h Yᵀ X, so each function of the method costs nj 2 × 2
-// matrix functions per step, from the two eigenvalues of each block (Sylvester's formula).
+// matrix functions, from the two eigenvalues of each block (Sylvester's formula). They are built
+// at a step's start and kept over the steps after it while h, the damping declared and the
+// configuration hold (linear_part_holds): A may be any fixed operator, what it leaves out of the
+// stiff part being in N.
 //
 // The outer part x = (r_0, q, φ, and z when it is not inner) obeys ẋ = G ζ + N_x with G fixed
 // over the step (ṙ_0 = v_0, φ̇ = Sᵀ ζ, q̇ = ½ [0; ω_0] ⊗ q_n with the step's start quaternion q_n).
@@ -191,9 +194,24 @@ void mode_functions(double h, double lambda, double ratio, RkWorkspace& work, in
   }
 }
 
-// the functions of the declared linear part at the step's start: M from the start's
-// configuration and its tree factor, M⁻¹ S column by column, the eigenpairs of
-// √D (Sᵀ M⁻¹ S) √D = Q Λ Qᵀ, W and each mode's φ_m
+// whether the linear part in the workspace was built for this step: the same h and declared
+// damping, and a configuration within work.linear_part_angle of the one it was built at (M
+// depends on the joint angles and, its base rows being in Σ_I, on the vehicle's attitude)
+bool linear_part_holds(const RkWorkspace& work, const State& state, double h) {
+  const LinearPartKey& key = work.linear_part;
+  const JointDamping& jd = work.damping;
+  if (!key.valid || key.h != h || key.integrals != jd.integrals ||
+      key.integral_ratio != jd.integral_ratio || key.d != jd.d) {
+    return false;
+  }
+  const double limit = work.linear_part_angle;
+  return (state.phi - key.phi).cwiseAbs().maxCoeff() <= limit &&
+         state.q0.angularDistance(key.q0) <= limit;
+}
+
+// the functions of the declared linear part: M from the step's start configuration and its
+// tree factor, M⁻¹ S column by column, the eigenpairs of √D (Sᵀ M⁻¹ S) √D = Q Λ Qᵀ, W and each
+// mode's φ_m; kept from an earlier step while linear_part_holds
 bool prepare(const Model& model, Data& data, RkWorkspace& work, const State& state,
              const Eigen::VectorXd& aux, StageInputs& inputs, double h) {
   const int nj = model.njoints();
@@ -204,6 +222,9 @@ bool prepare(const Model& model, Data& data, RkWorkspace& work, const State& sta
   if (jd.integrals && aux.size() != nj) jd.integrals = false;
   if (!jd.integrals) jd.integral_ratio = 0.0;
   jd.integral_ratio = std::max(jd.integral_ratio, 0.0);
+  if (linear_part_holds(work, state, h)) return true;
+  LinearPartKey& key = work.linear_part;
+  key.valid = false;
   poses_and_velocities(model, data, state);
   body_inertias(model, data);
   data.L = mass_matrix(model, data);
@@ -217,30 +238,40 @@ bool prepare(const Model& model, Data& data, RkWorkspace& work, const State& sta
   work.sqrt_damping = jd.d.cwiseMax(0.0).cwiseSqrt();
   work.B.noalias() =
       work.sqrt_damping.asDiagonal() * work.minv_s.bottomRows(nj) * work.sqrt_damping.asDiagonal();
-  work.eigen.compute(work.B);
+  if (!work.eigen.compute(work.B)) return false;
   for (int k = 0; k < nj; ++k) {
     mode_functions(h, std::max(work.eigen.eigenvalues()[k], 0.0), jd.integral_ratio, work, k);
   }
   for (int j = 0; j < nj; ++j) work.minv_s.col(j) *= work.sqrt_damping[j];
   work.W.noalias() = work.minv_s * work.eigen.eigenvectors();
+  key.valid = true;
+  key.h = h;
+  key.integrals = jd.integrals;
+  key.integral_ratio = jd.integral_ratio;
+  key.d = jd.d;
+  key.phi = state.phi;
+  key.q0 = state.q0;
+  ++key.builds;
   return true;
 }
 
-// out (+ out_z) += coef f(hA) (v, v_z) = coef (f(0) (v, v_z) + h X F(Z) (p, s)), with F(z) =
-// (f(z) − f(0))/z, (p, s) = Yᵀ (v, v_z) and X (α, β) = (W (c β − α), −√D⁺ Q α). With
-// `integral`, f is replaced by its own (f(z) − f(0))/z: φ_k(cz) by c φ_(k+1)(cz) (the positions'
-// integrals of ζ). v_z and out_z may be null (no integrals in w, or only the ζ part wanted).
-void apply(RkWorkspace& work, int nj, double h, const Coefficient& f, bool integral, double coef,
-           const Eigen::VectorXd& v, const Eigen::VectorXd* v_z, Eigen::VectorXd& out,
-           Eigen::VectorXd* out_z) {
+// the modal coordinates Qᵀ √D v of a joint-space vector, through work.etd_scaled (a product
+// whose operand is an expression would evaluate it into a heap temporary)
+void modal(RkWorkspace& work, const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::VectorXd& out) {
+  work.etd_scaled = work.sqrt_damping.cwiseProduct(v);
+  // coefficient-wise: at n_joints × n_joints a matrix-vector kernel's dispatch costs more than the
+  // products
+  out.noalias() = work.eigen.eigenvectors().transpose().lazyProduct(work.etd_scaled);
+}
+
+// the modal form of coef f(hA) (v, v_z) = coef (f(0) (v, v_z) + h X F(Z) (p, s)), with F(z) =
+// (f(z) − f(0))/z and (p, s) = Yᵀ (v, v_z): adds coef F(Z) (p, s) to (alpha, beta) and returns
+// coef f(0), the factor of (v, v_z) itself. With `integral`, f is replaced by its own
+// (f(z) − f(0))/z: φ_k(cz) by c φ_(k+1)(cz) (the positions' integrals of ζ).
+double accumulate(RkWorkspace& work, const Coefficient& f, bool integral, double coef,
+                  const Eigen::VectorXd& p, const Eigen::VectorXd& s, Eigen::VectorXd& alpha,
+                  Eigen::VectorXd& beta) {
   const int d = integral ? 1 : 0;
-  const auto& Q = work.eigen.eigenvectors();
-  work.p.noalias() = Q.transpose() * work.sqrt_damping.cwiseProduct(v.tail(nj));
-  if (v_z != nullptr) {
-    work.s.noalias() = Q.transpose() * work.sqrt_damping.cwiseProduct(*v_z);
-  } else {
-    work.s.setZero();
-  }
   // f(0) and the mode matrices F(Z) = Σ_k half_k ½^(d+1) φ_(k+1+d)(Z/2) + full_k φ_(k+1+d)(Z)
   double f0 = 0.0;
   work.F.setZero();
@@ -250,22 +281,24 @@ void apply(RkWorkspace& work, int nj, double h, const Coefficient& f, bool integ
     if (wh != 0.0) work.F += wh * work.phi_half[k + d];
     if (wf != 0.0) work.F += wf * work.phi_full[k + d];
   }
-  const double c = work.damping.integral_ratio;
-  work.alpha = work.F.row(0).transpose().cwiseProduct(work.p) +
-               work.F.row(2).transpose().cwiseProduct(work.s);
-  work.beta = work.F.row(1).transpose().cwiseProduct(work.p) +
-              work.F.row(3).transpose().cwiseProduct(work.s);
-  const double ch = coef * h;
-  out += (coef * f0) * v;
-  work.beta = c * work.beta - work.alpha;
-  out.noalias() += ch * (work.W * work.beta);
-  if (out_z != nullptr) {
-    if (v_z != nullptr) *out_z += (coef * f0) * *v_z;
-    work.p.noalias() = Q * work.alpha;
-    for (int j = 0; j < nj; ++j) {
-      const double r = work.sqrt_damping[j];
-      if (r > 0.0) (*out_z)[j] -= ch * work.p[j] / r;
-    }
+  alpha += coef *
+           (work.F.row(0).transpose().cwiseProduct(p) + work.F.row(2).transpose().cwiseProduct(s));
+  beta += coef *
+          (work.F.row(1).transpose().cwiseProduct(p) + work.F.row(3).transpose().cwiseProduct(s));
+  return coef * f0;
+}
+
+// out (+ out_z) += h X (alpha, beta), X (α, β) = (W (c β − α), −√D⁺ Q α): the terms that
+// accumulate() gathered, taken back from the modes at once (beta is overwritten)
+void finish(RkWorkspace& work, int nj, double h, const Eigen::VectorXd& alpha,
+            Eigen::VectorXd& beta, Eigen::VectorXd& out, Eigen::VectorXd* out_z) {
+  beta = work.damping.integral_ratio * beta - alpha;
+  out.noalias() += h * work.W.lazyProduct(beta);
+  if (out_z == nullptr) return;
+  work.p.noalias() = work.eigen.eigenvectors().lazyProduct(alpha);
+  for (int j = 0; j < nj; ++j) {
+    const double r = work.sqrt_damping[j];
+    if (r > 0.0) (*out_z)[j] -= h * work.p[j] / r;
   }
 }
 
@@ -296,7 +329,15 @@ bool exponential_rk_step(Integrator method, const Model& model, Data& data, RkWo
   const Eigen::Vector4d q_n_coeffs = q_n.coeffs();
   Eigen::VectorXd& y = work.etd_y;
   Eigen::VectorXd& n_aux = work.etd_forcing_z;  // an outer aux's Σ h a_ij(0) N_aux,j
-  const Eigen::VectorXd* const z_n = inner ? &aux : nullptr;
+  // the modal coordinates of w_n, and below of each stage's remainder, once
+  Eigen::VectorXd &alpha = work.alpha, &beta = work.beta;
+  Eigen::VectorXd &alpha_y = work.etd_alpha_y, &beta_y = work.etd_beta_y;
+  modal(work, state.zeta.tail(nj), work.etd_p[0]);
+  if (inner) {
+    modal(work, aux, work.etd_s[0]);
+  } else {
+    work.etd_s[0].setZero();
+  }
   Eigen::Vector4d q_stage, n_q;
   for (int i = 0; i <= t.stages; ++i) {
     const bool last = i == t.stages;  // the step itself
@@ -310,21 +351,32 @@ bool exponential_rk_step(Integrator method, const Model& model, Data& data, RkWo
       if (inner) *z_out = aux;
       y.setZero();
     } else {
-      zeta.setZero();
-      if (inner) z_out->setZero();
-      y.setZero();
+      alpha.setZero();
+      beta.setZero();
+      alpha_y.setZero();
+      beta_y.setZero();
       const Coefficient e = exponential(c);
-      apply(work, nj, h, e, false, 1.0, state.zeta, z_n, zeta, z_out);
-      apply(work, nj, h, e, true, h, state.zeta, z_n, y, nullptr);
+      const double e0 = accumulate(work, e, false, 1.0, work.etd_p[0], work.etd_s[0], alpha, beta);
+      zeta = e0 * state.zeta;
+      if (inner) *z_out = e0 * aux;
+      y = accumulate(work, e, true, h, work.etd_p[0], work.etd_s[0], alpha_y, beta_y) * state.zeta;
+      for (int j = 0; j < (last ? t.stages : i); ++j) {
+        const Coefficient& a = row[j];
+        if (a.zero()) continue;
+        const Eigen::VectorXd &p = work.etd_p[j + 1], &sz = work.etd_s[j + 1];
+        const double a_0 = accumulate(work, a, false, h, p, sz, alpha, beta);
+        zeta += a_0 * work.zeta_dot[j];
+        if (inner) *z_out += a_0 * work.aux_dot[j];
+        y += accumulate(work, a, true, h * h, p, sz, alpha_y, beta_y) * work.zeta_dot[j];
+      }
+      finish(work, nj, h, alpha, beta, zeta, z_out);
+      finish(work, nj, h, alpha_y, beta_y, y, nullptr);
     }
     n_q.setZero();
     if (outer_aux) n_aux.setZero();
     for (int j = 0; j < (last ? t.stages : i); ++j) {
       const Coefficient& a = row[j];
       if (a.zero()) continue;
-      const Eigen::VectorXd* nz = inner ? &work.aux_dot[j] : nullptr;
-      apply(work, nj, h, a, false, h, work.zeta_dot[j], nz, zeta, z_out);
-      apply(work, nj, h, a, true, h * h, work.zeta_dot[j], nz, y, nullptr);
       const double a0 = h * at_zero(a);
       n_q += a0 * work.q_dot[j];
       if (outer_aux) n_aux += a0 * work.aux_dot[j];
@@ -351,19 +403,24 @@ bool exponential_rk_step(Integrator method, const Model& model, Data& data, RkWo
     if (c == 0.0) work.base_acceleration_start = work.zeta_dot[i].head<6>();
     if (c == 1.0) work.base_acceleration_end = work.zeta_dot[i].head<6>();
     // −A_ζ w = W (p − c s), from the stage's own modal coordinates
-    const auto& Q = work.eigen.eigenvectors();
-    work.p.noalias() = Q.transpose() * work.sqrt_damping.cwiseProduct(s.zeta.tail(nj));
+    modal(work, s.zeta.tail(nj), work.p);
     if (inner) {
-      work.s.noalias() = Q.transpose() * work.sqrt_damping.cwiseProduct(work.aux);
+      modal(work, work.aux, work.s);
       work.beta = work.p - work.damping.integral_ratio * work.s;
     } else {
       work.beta = work.p;
     }
-    work.zeta_dot[i].noalias() += work.W * work.beta;
+    work.zeta_dot[i].noalias() += work.W.lazyProduct(work.beta);
     if (inner) {
       for (int j = 0; j < nj; ++j) {
         if (work.sqrt_damping[j] > 0.0) work.aux_dot[i][j] += s.zeta[6 + j];
       }
+    }
+    modal(work, work.zeta_dot[i].tail(nj), work.etd_p[i + 1]);
+    if (inner) {
+      modal(work, work.aux_dot[i], work.etd_s[i + 1]);
+    } else {
+      work.etd_s[i + 1].setZero();
     }
     const Eigen::Quaterniond q_unnormalised(q_stage);
     work.q_dot[i] = quaternion_rate(q_unnormalised, s.zeta.segment<3>(3)) -

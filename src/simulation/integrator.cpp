@@ -60,13 +60,14 @@ std::string_view integrator_name(Integrator method) {
 RkWorkspace::RkWorkspace(const Model& model, int naux)
     : stage(model),
       aux(Eigen::VectorXd::Zero(naux)),
+      linear_part(model.njoints()),
       damping(model.njoints()),
       sqrt_damping(Eigen::VectorXd::Zero(model.njoints())),
       p(Eigen::VectorXd::Zero(model.njoints())),
       s(Eigen::VectorXd::Zero(model.njoints())),
-      F(Eigen::Matrix<double, 4, Eigen::Dynamic>::Zero(4, model.njoints())),
       alpha(Eigen::VectorXd::Zero(model.njoints())),
       beta(Eigen::VectorXd::Zero(model.njoints())),
+      F(Eigen::Matrix<double, 4, Eigen::Dynamic>::Zero(4, model.njoints())),
       W(Eigen::MatrixXd::Zero(model.nv(), model.njoints())),
       B(Eigen::MatrixXd::Zero(model.njoints(), model.njoints())),
       minv_s(Eigen::MatrixXd::Zero(model.nv(), model.njoints())),
@@ -74,8 +75,9 @@ RkWorkspace::RkWorkspace(const Model& model, int naux)
       etd_forcing(Eigen::VectorXd::Zero(model.nv())),
       etd_forcing_z(Eigen::VectorXd::Zero(naux)),
       etd_next_z(Eigen::VectorXd::Zero(naux)),
-      etd_a_phi(Eigen::VectorXd::Zero(model.njoints())),
-      etd_a_aux(Eigen::VectorXd::Zero(naux)),
+      etd_scaled(Eigen::VectorXd::Zero(model.njoints())),
+      etd_alpha_y(Eigen::VectorXd::Zero(model.njoints())),
+      etd_beta_y(Eigen::VectorXd::Zero(model.njoints())),
       eigen(model.njoints()) {
   for (int i = 0; i < kMaxStages; ++i) {
     zeta[i] = Eigen::VectorXd::Zero(model.nv());
@@ -83,6 +85,10 @@ RkWorkspace::RkWorkspace(const Model& model, int naux)
     u[i] = Eigen::VectorXd::Zero(model.nv());
     aux_dot[i] = Eigen::VectorXd::Zero(naux);
     q_dot[i].setZero();
+  }
+  for (int i = 0; i <= kMaxStages; ++i) {
+    etd_p[i] = Eigen::VectorXd::Zero(model.njoints());
+    etd_s[i] = Eigen::VectorXd::Zero(model.njoints());
   }
   for (int m = 0; m < kPhiMatrices; ++m) {
     phi_half[m] = Eigen::Matrix<double, 4, Eigen::Dynamic>::Zero(4, model.njoints());

@@ -1,10 +1,13 @@
 // The step functions allocate nothing after construction (house style "Real-time paths").
-// This program replaces the global operator new with a counting one, so it is built apart
-// from the other tests.
+// This program counts every heap allocation, so it is built apart from the other tests: it
+// replaces glibc's malloc family (Eigen takes its dynamic temporaries from std::malloc, not from
+// operator new, so counting operator new alone misses them), and, under AddressSanitizer, whose
+// own malloc must stay in place, the global operator new instead.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -39,6 +42,48 @@ namespace {
 std::atomic<long> g_allocations{0};
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+#define UVMS_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define UVMS_ASAN 1
+#endif
+#endif
+
+#ifndef UVMS_ASAN
+// glibc's own entry points, which a program may wrap by defining the public names (glibc manual,
+// "Replacing malloc"); operator new and Eigen's aligned_malloc both come here
+extern "C" {
+void* __libc_malloc(std::size_t n);
+void* __libc_calloc(std::size_t count, std::size_t n);
+void* __libc_realloc(void* p, std::size_t n);
+void* __libc_memalign(std::size_t alignment, std::size_t n);
+void __libc_free(void* p);
+
+void* malloc(std::size_t n) {
+  ++g_allocations;
+  return __libc_malloc(n);
+}
+void* calloc(std::size_t count, std::size_t n) {
+  ++g_allocations;
+  return __libc_calloc(count, n);
+}
+void* realloc(void* p, std::size_t n) {
+  ++g_allocations;
+  return __libc_realloc(p, n);
+}
+void* memalign(std::size_t alignment, std::size_t n) {
+  ++g_allocations;
+  return __libc_memalign(alignment, n);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t n) { return memalign(alignment, n); }
+int posix_memalign(void** out, std::size_t alignment, std::size_t n) {
+  *out = memalign(alignment, n);
+  return *out != nullptr ? 0 : ENOMEM;
+}
+void free(void* p) { __libc_free(p); }
+}
+#else
 void* operator new(std::size_t n) {
   ++g_allocations;
   if (void* p = std::malloc(n ? n : 1)) return p;
@@ -58,6 +103,7 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+#endif
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
@@ -177,11 +223,11 @@ TEST_P(NoAllocation, NavigationSensorsAndEskfAllocateNothing) {
   Eskf& filter = driver.filter();
   sensors.sample(0.0, plant.state(), acc.start(), acc.end());
 
+  const Eigen::VectorXd ahead = Eigen::VectorXd::Constant(nthrusters, 2.5);
+  const Eigen::VectorXd astern = Eigen::VectorXd::Constant(nthrusters, -2.0);
   const long before = g_allocations.load();
   for (int k = 1; k <= 300; ++k) {
-    if (k % 50 == 0) {
-      plant.thrusters().set_voltages(Eigen::VectorXd::Constant(nthrusters, k % 100 ? 2.5 : -2.0));
-    }
+    if (k % 50 == 0) plant.thrusters().set_voltages(k % 100 ? ahead : astern);
     plant.step(h);
     acc.update(plant);
     sensors.sample(plant.time(), plant.state(), acc.start(), acc.end());

@@ -21,17 +21,18 @@ namespace {
 
 constexpr double kTolerance = 1e-5;  // m
 
-class DefaultStep : public testing::TestWithParam<const char*> {};
-
-TEST_P(DefaultStep, EndTipsMatchATenTimesFinerStep) {
-  const Scenario coarse = load_scenario(GetParam());
-  const Scenario fine = scenario_with_step(GetParam(), {}, coarse.step / 10.0);
+// both criteria of the step study at one step
+void expect_within_tolerance(const char* name, const std::vector<std::string>& overrides,
+                             double h) {
+  const Scenario coarse = scenario_with_step(name, overrides, h);
+  const Scenario fine = scenario_with_step(name, overrides, h / 10.0);
   const StepComparison c = compare_steps(coarse, fine);
   std::printf(
-      "[ step    ] %s, h = %g s vs %g s: max tip difference %.3g m closed loop (t = %g s), %.3g m "
-      "before the first dead-band split (tick %d), %.3g m replayed (t = %g s)\n",
-      GetParam(), coarse.step, fine.step, c.closed_loop.max, c.closed_loop.t, c.before_split.max,
-      c.split_tick, c.replayed.max, c.replayed.t);
+      "[ step    ] %s %s, h = %g s vs %g s: max tip difference %.3g m closed loop (t = %g s), "
+      "%.3g m before the first dead-band split (tick %d), %.3g m replayed (t = %g s)\n",
+      name, std::string(integrator_name(coarse.integrator)).c_str(), coarse.step, fine.step,
+      c.closed_loop.max, c.closed_loop.t, c.before_split.max, c.split_tick, c.replayed.max,
+      c.replayed.t);
   // the integrator's error: the fine run's commands replayed at the default step
   EXPECT_LE(c.replayed.max, kTolerance) << "at t = " << c.replayed.t << " s";
   // closed loop, as long as the two runs take the same dead-band decisions
@@ -42,7 +43,22 @@ TEST_P(DefaultStep, EndTipsMatchATenTimesFinerStep) {
   EXPECT_GT(c.closed_loop.max, 0.0);
 }
 
+class DefaultStep : public testing::TestWithParam<const char*> {};
+
+TEST_P(DefaultStep, EndTipsMatchATenTimesFinerStep) {
+  expect_within_tolerance(GetParam(), {}, load_scenario(GetParam()).step);
+}
+
 INSTANTIATE_TEST_SUITE_P(BuiltIn, DefaultStep, testing::Values("case1", "case2"));
+
+// the exponential method at twice RK4's default step (docs/simulation.md): T/4 for case 1, T/10
+// for case 2, where RK4 needs T/8 and T/20
+TEST(ExponentialStep, Etdrk4AtTwiceTheDefaultStepMatchesATenTimesFinerStep) {
+  for (const char* name : {"case1", "case2"}) {
+    SCOPED_TRACE(name);
+    expect_within_tolerance(name, {"integrator=etdrk4"}, 2.0 * load_scenario(name).step);
+  }
+}
 
 // the dead-band split: the first tick at which the runs' voltages of a thruster lie on different
 // sides of its dead band

@@ -13,10 +13,11 @@
 /// the step would cut the method to first order in h.
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <array>
 #include <string_view>
 
+#include "uvms/math/symmetric_eigen.hpp"
 #include "uvms/model/data.hpp"
 #include "uvms/model/model.hpp"
 #include "uvms/model/state.hpp"
@@ -76,6 +77,20 @@ class StageInputs {
   }
 };
 
+/// What the exponential methods' linear part in an RkWorkspace was built for (exponential_rk.cpp).
+struct LinearPartKey {
+  explicit LinearPartKey(int njoints = 0)
+      : d(Eigen::VectorXd::Zero(njoints)), phi(Eigen::VectorXd::Zero(njoints)) {}
+  bool valid = false;  ///< false: the next exponential step builds it
+  double h = 0.0;
+  bool integrals = false;
+  double integral_ratio = 0.0;
+  Eigen::VectorXd d;                                       ///< JointDamping::d
+  Eigen::VectorXd phi;                                     ///< the joint angles, rad
+  Eigen::Quaterniond q0 = Eigen::Quaterniond::Identity();  ///< the vehicle's attitude
+  long builds = 0;                                         ///< how many times it was built
+};
+
 /// Workspace for rk_step (sized once, for every method; the step allocates nothing).
 struct RkWorkspace {
   static constexpr int kMaxStages = 7;
@@ -99,15 +114,25 @@ struct RkWorkspace {
   /// matrices φ_m(Z_k/2) and φ_m(Z_k), m = 1..5, in phi_half[m − 1].col(k), phi_full[m − 1]
   /// (Eigen's column order); and the stages' scratch
   static constexpr int kPhiMatrices = 5;
+  /// The linear part (M and what follows from it) is kept from one step to the next while h and
+  /// the declared damping are unchanged and neither a joint angle nor the vehicle's attitude has
+  /// moved by more than this from where it was built, rad (0: built at every step). What it
+  /// leaves out goes into the remainder N, which the method integrates to its order all the same;
+  /// docs/simulation.md gives the accuracy it was chosen by.
+  double linear_part_angle = kDefaultLinearPartAngle;
+  static constexpr double kDefaultLinearPartAngle = 0.02;
+  /// After changing the model's inertia between steps, set linear_part.valid = false.
+  LinearPartKey linear_part;
   JointDamping damping;
   Eigen::VectorXd sqrt_damping, p, s, alpha, beta;
   Eigen::Matrix<double, 4, Eigen::Dynamic> F;
   Eigen::Matrix<double, 4, Eigen::Dynamic> phi_half[kPhiMatrices], phi_full[kPhiMatrices];
   Eigen::MatrixXd W, B, minv_s;
-  Eigen::VectorXd etd_y, etd_forcing, etd_forcing_z, etd_next_z, etd_a_phi, etd_a_aux;
-  Vec3 etd_a_r0 = Vec3::Zero();
-  Eigen::Vector4d etd_a_q = Eigen::Vector4d::Zero();
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen;
+  Eigen::VectorXd etd_y, etd_forcing, etd_forcing_z, etd_next_z, etd_scaled, etd_alpha_y,
+      etd_beta_y;
+  /// the modal coordinates (p, s) of w_n ([0]) and of each stage's remainder ([i + 1])
+  Eigen::VectorXd etd_p[kMaxStages + 1], etd_s[kMaxStages + 1];
+  SymmetricEigen eigen;
 };
 
 /// One step of length h of `method` with u held constant over the step. Throws
