@@ -156,6 +156,9 @@ constexpr ExpTableau kHochbruckOstermann = {
      {{}, {0.0, 0.0, -1.0, 4.0}},
      {{}, {0.0, 0.0, 4.0, -8.0}}}};
 
+static_assert(kCoxMatthews.stages <= RkWorkspace::kMaxExpStages &&
+              kHochbruckOstermann.stages <= RkWorkspace::kMaxExpStages);
+
 const ExpTableau& exp_tableau(Integrator method) {
   return method == Integrator::exprk4 ? kHochbruckOstermann : kCoxMatthews;
 }
@@ -194,13 +197,55 @@ void mode_functions(double h, double lambda, double ratio, RkWorkspace& work, in
   }
 }
 
+// f(hA) (v, v_z) = f(0) (v, v_z) + h X F(Z) (p, s), with F(z) = (f(z) − f(0))/z and (p, s) =
+// Yᵀ (v, v_z): F(Z) as each mode's 2 × 2 (Eigen's column order), and f(0) returned. With
+// `integral`, f is replaced by its own (f(z) − f(0))/z: φ_k(cz) by c φ_(k+1)(cz) (the positions'
+// integrals of ζ).
+double mode_matrix(const RkWorkspace& work, const Coefficient& f, bool integral,
+                   Eigen::Matrix<double, 4, Eigen::Dynamic>& F) {
+  const int d = integral ? 1 : 0;
+  // F(Z) = Σ_k half_k ½^(d+1) φ_(k+1+d)(Z/2) + full_k φ_(k+1+d)(Z)
+  double f0 = 0.0;
+  F.setZero();
+  for (int k = 0; k < 4; ++k) {
+    const double wh = f.half[k] * (d == 0 ? 0.5 : 0.25), wf = f.full[k];
+    f0 += (f.half[k] * (d == 0 ? 1.0 : 0.5) + f.full[k]) * kInverseFactorial[k + d];
+    if (wh != 0.0) F += wh * work.phi_half[k + d];
+    if (wf != 0.0) F += wf * work.phi_full[k + d];
+  }
+  return f0;
+}
+
+// the mode matrices and f(0) of every coefficient of the tableau, as stage_term reads them: row
+// i's e^(c_i hA) at slot 0 and a_ij(hA) at slot j + 1 (the last row: the weights b_j), each
+// plain ([0]) and integrated ([1])
+void build_terms(RkWorkspace& work, const ExpTableau& t) {
+  for (int i = 0; i <= t.stages; ++i) {
+    const bool last = i == t.stages;
+    const Coefficient* row = last ? t.b : t.a[i];
+    const double c = last ? 1.0 : t.c[i];
+    for (int integral = 0; integral < 2; ++integral) {
+      auto& term = work.etd_terms[i];
+      if (c != 0.0) {
+        term.f0[0][integral] =
+            mode_matrix(work, exponential(c), integral == 1, term.F[0][integral]);
+      }
+      for (int j = 0; j < (last ? t.stages : i); ++j) {
+        if (row[j].zero()) continue;
+        term.f0[j + 1][integral] =
+            mode_matrix(work, row[j], integral == 1, term.F[j + 1][integral]);
+      }
+    }
+  }
+}
+
 // whether the linear part in the workspace was built for this step: the same h and declared
 // damping, and a configuration within work.linear_part_angle of the one it was built at (M
 // depends on the joint angles and, its base rows being in Σ_I, on the vehicle's attitude)
-bool linear_part_holds(const RkWorkspace& work, const State& state, double h) {
+bool linear_part_holds(const RkWorkspace& work, Integrator method, const State& state, double h) {
   const LinearPartKey& key = work.linear_part;
   const JointDamping& jd = work.damping;
-  if (!key.valid || key.h != h || key.integrals != jd.integrals ||
+  if (!key.valid || key.method != method || key.h != h || key.integrals != jd.integrals ||
       key.integral_ratio != jd.integral_ratio || key.d != jd.d) {
     return false;
   }
@@ -212,8 +257,8 @@ bool linear_part_holds(const RkWorkspace& work, const State& state, double h) {
 // the functions of the declared linear part: M from the step's start configuration and its
 // tree factor, M⁻¹ S column by column, the eigenpairs of √D (Sᵀ M⁻¹ S) √D = Q Λ Qᵀ, W and each
 // mode's φ_m; kept from an earlier step while linear_part_holds
-bool prepare(const Model& model, Data& data, RkWorkspace& work, const State& state,
-             const Eigen::VectorXd& aux, StageInputs& inputs, double h) {
+bool prepare(Integrator method, const Model& model, Data& data, RkWorkspace& work,
+             const State& state, const Eigen::VectorXd& aux, StageInputs& inputs, double h) {
   const int nj = model.njoints();
   JointDamping& jd = work.damping;
   jd.integrals = false;
@@ -222,7 +267,7 @@ bool prepare(const Model& model, Data& data, RkWorkspace& work, const State& sta
   if (jd.integrals && aux.size() != nj) jd.integrals = false;
   if (!jd.integrals) jd.integral_ratio = 0.0;
   jd.integral_ratio = std::max(jd.integral_ratio, 0.0);
-  if (linear_part_holds(work, state, h)) return true;
+  if (linear_part_holds(work, method, state, h)) return true;
   LinearPartKey& key = work.linear_part;
   key.valid = false;
   poses_and_velocities(model, data, state);
@@ -244,7 +289,9 @@ bool prepare(const Model& model, Data& data, RkWorkspace& work, const State& sta
   }
   for (int j = 0; j < nj; ++j) work.minv_s.col(j) *= work.sqrt_damping[j];
   work.W.noalias() = work.minv_s * work.eigen.eigenvectors();
+  build_terms(work, exp_tableau(method));
   key.valid = true;
+  key.method = method;
   key.h = h;
   key.integrals = jd.integrals;
   key.integral_ratio = jd.integral_ratio;
@@ -264,28 +311,16 @@ void modal(RkWorkspace& work, const Eigen::Ref<const Eigen::VectorXd>& v, Eigen:
   out.noalias() = work.eigen.eigenvectors().transpose().lazyProduct(work.etd_scaled);
 }
 
-// the modal form of coef f(hA) (v, v_z) = coef (f(0) (v, v_z) + h X F(Z) (p, s)), with F(z) =
-// (f(z) − f(0))/z and (p, s) = Yᵀ (v, v_z): adds coef F(Z) (p, s) to (alpha, beta) and returns
-// coef f(0), the factor of (v, v_z) itself. With `integral`, f is replaced by its own
-// (f(z) − f(0))/z: φ_k(cz) by c φ_(k+1)(cz) (the positions' integrals of ζ).
-double accumulate(RkWorkspace& work, const Coefficient& f, bool integral, double coef,
+// adds coef F(Z) (p, s) of a term to (alpha, beta) and returns coef f(0), the factor of
+// (v, v_z) itself
+double accumulate(const RkWorkspace& work, int row, int slot, bool integral, double coef,
                   const Eigen::VectorXd& p, const Eigen::VectorXd& s, Eigen::VectorXd& alpha,
                   Eigen::VectorXd& beta) {
-  const int d = integral ? 1 : 0;
-  // f(0) and the mode matrices F(Z) = Σ_k half_k ½^(d+1) φ_(k+1+d)(Z/2) + full_k φ_(k+1+d)(Z)
-  double f0 = 0.0;
-  work.F.setZero();
-  for (int k = 0; k < 4; ++k) {
-    const double wh = f.half[k] * (d == 0 ? 0.5 : 0.25), wf = f.full[k];
-    f0 += (f.half[k] * (d == 0 ? 1.0 : 0.5) + f.full[k]) * kInverseFactorial[k + d];
-    if (wh != 0.0) work.F += wh * work.phi_half[k + d];
-    if (wf != 0.0) work.F += wf * work.phi_full[k + d];
-  }
-  alpha += coef *
-           (work.F.row(0).transpose().cwiseProduct(p) + work.F.row(2).transpose().cwiseProduct(s));
-  beta += coef *
-          (work.F.row(1).transpose().cwiseProduct(p) + work.F.row(3).transpose().cwiseProduct(s));
-  return coef * f0;
+  const auto& term = work.etd_terms[row];
+  const auto& F = term.F[slot][integral ? 1 : 0];
+  alpha += coef * (F.row(0).transpose().cwiseProduct(p) + F.row(2).transpose().cwiseProduct(s));
+  beta += coef * (F.row(1).transpose().cwiseProduct(p) + F.row(3).transpose().cwiseProduct(s));
+  return coef * term.f0[slot][integral ? 1 : 0];
 }
 
 // out (+ out_z) += h X (alpha, beta), X (α, β) = (W (c β − α), −√D⁺ Q α): the terms that
@@ -318,7 +353,7 @@ double at_zero(const Coefficient& f) {
 // rate).
 bool exponential_rk_step(Integrator method, const Model& model, Data& data, RkWorkspace& work,
                          State& state, Eigen::VectorXd& aux, StageInputs& inputs, double h) {
-  if (!prepare(model, data, work, state, aux, inputs, h)) return false;
+  if (!prepare(method, model, data, work, state, aux, inputs, h)) return false;
   const ExpTableau& t = exp_tableau(method);
   const int nj = model.njoints();
   const bool has_aux = aux.size() > 0;
@@ -355,19 +390,20 @@ bool exponential_rk_step(Integrator method, const Model& model, Data& data, RkWo
       beta.setZero();
       alpha_y.setZero();
       beta_y.setZero();
-      const Coefficient e = exponential(c);
-      const double e0 = accumulate(work, e, false, 1.0, work.etd_p[0], work.etd_s[0], alpha, beta);
+      const double e0 =
+          accumulate(work, i, 0, false, 1.0, work.etd_p[0], work.etd_s[0], alpha, beta);
       zeta = e0 * state.zeta;
       if (inner) *z_out = e0 * aux;
-      y = accumulate(work, e, true, h, work.etd_p[0], work.etd_s[0], alpha_y, beta_y) * state.zeta;
+      y = accumulate(work, i, 0, true, h, work.etd_p[0], work.etd_s[0], alpha_y, beta_y) *
+          state.zeta;
       for (int j = 0; j < (last ? t.stages : i); ++j) {
         const Coefficient& a = row[j];
         if (a.zero()) continue;
         const Eigen::VectorXd &p = work.etd_p[j + 1], &sz = work.etd_s[j + 1];
-        const double a_0 = accumulate(work, a, false, h, p, sz, alpha, beta);
+        const double a_0 = accumulate(work, i, j + 1, false, h, p, sz, alpha, beta);
         zeta += a_0 * work.zeta_dot[j];
         if (inner) *z_out += a_0 * work.aux_dot[j];
-        y += accumulate(work, a, true, h * h, p, sz, alpha_y, beta_y) * work.zeta_dot[j];
+        y += accumulate(work, i, j + 1, true, h * h, p, sz, alpha_y, beta_y) * work.zeta_dot[j];
       }
       finish(work, nj, h, alpha, beta, zeta, z_out);
       finish(work, nj, h, alpha_y, beta_y, y, nullptr);

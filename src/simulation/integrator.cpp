@@ -67,7 +67,6 @@ RkWorkspace::RkWorkspace(const Model& model, int naux)
       s(Eigen::VectorXd::Zero(model.njoints())),
       alpha(Eigen::VectorXd::Zero(model.njoints())),
       beta(Eigen::VectorXd::Zero(model.njoints())),
-      F(Eigen::Matrix<double, 4, Eigen::Dynamic>::Zero(4, model.njoints())),
       W(Eigen::MatrixXd::Zero(model.nv(), model.njoints())),
       B(Eigen::MatrixXd::Zero(model.njoints(), model.njoints())),
       minv_s(Eigen::MatrixXd::Zero(model.nv(), model.njoints())),
@@ -89,6 +88,11 @@ RkWorkspace::RkWorkspace(const Model& model, int naux)
   for (int i = 0; i <= kMaxStages; ++i) {
     etd_p[i] = Eigen::VectorXd::Zero(model.njoints());
     etd_s[i] = Eigen::VectorXd::Zero(model.njoints());
+  }
+  for (ExpTerms& row : etd_terms) {
+    for (auto& slot : row.F) {
+      for (auto& F : slot) F = Eigen::Matrix<double, 4, Eigen::Dynamic>::Zero(4, model.njoints());
+    }
   }
   for (int m = 0; m < kPhiMatrices; ++m) {
     phi_half[m] = Eigen::Matrix<double, 4, Eigen::Dynamic>::Zero(4, model.njoints());

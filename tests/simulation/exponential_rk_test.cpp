@@ -88,8 +88,8 @@ TEST(ExponentialRk, BuildsTheLinearPartAgainWhenTheDampingOrTheStepChanges) {
   State state = start(model);
   Eigen::VectorXd aux = Eigen::VectorXd::Zero(model.njoints());
   Servos servos(model, Eigen::VectorXd::Zero(model.njoints()));  // nearly at rest
-  auto step = [&](double h) {
-    rk_step(Integrator::etdrk4, model, data, work, state, aux, servos, h);
+  auto step = [&](double h, Integrator method = Integrator::etdrk4) {
+    rk_step(method, model, data, work, state, aux, servos, h);
   };
   step(0.01);
   step(0.01);
@@ -104,6 +104,8 @@ TEST(ExponentialRk, BuildsTheLinearPartAgainWhenTheDampingOrTheStepChanges) {
   EXPECT_EQ(work.linear_part.builds, 4);
   step(0.005);
   EXPECT_EQ(work.linear_part.builds, 4);
+  step(0.005, Integrator::exprk4);  // another method: its coefficients' mode matrices
+  EXPECT_EQ(work.linear_part.builds, 5);
 }
 
 // at h = 0.025 s (|λ| h ≈ 3 for the stiffest mode, beyond RK4's stability interval), the

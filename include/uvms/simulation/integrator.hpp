@@ -82,6 +82,7 @@ struct LinearPartKey {
   explicit LinearPartKey(int njoints = 0)
       : d(Eigen::VectorXd::Zero(njoints)), phi(Eigen::VectorXd::Zero(njoints)) {}
   bool valid = false;  ///< false: the next exponential step builds it
+  Integrator method = Integrator::etdrk4;
   double h = 0.0;
   bool integrals = false;
   double integral_ratio = 0.0;
@@ -125,13 +126,21 @@ struct RkWorkspace {
   LinearPartKey linear_part;
   JointDamping damping;
   Eigen::VectorXd sqrt_damping, p, s, alpha, beta;
-  Eigen::Matrix<double, 4, Eigen::Dynamic> F;
   Eigen::Matrix<double, 4, Eigen::Dynamic> phi_half[kPhiMatrices], phi_full[kPhiMatrices];
   Eigen::MatrixXd W, B, minv_s;
   Eigen::VectorXd etd_y, etd_forcing, etd_forcing_z, etd_next_z, etd_scaled, etd_alpha_y,
       etd_beta_y;
   /// the modal coordinates (p, s) of w_n ([0]) and of each stage's remainder ([i + 1])
   Eigen::VectorXd etd_p[kMaxStages + 1], etd_s[kMaxStages + 1];
+  /// the method's coefficients as each mode's 2 × 2 matrix functions and their values at 0, built
+  /// with the linear part: row i (the last: the weights), slot 0 its exponential and slot j + 1
+  /// its coefficient of stage j, plain [0] and integrated [1]
+  static constexpr int kMaxExpStages = 5;
+  struct ExpTerms {
+    Eigen::Matrix<double, 4, Eigen::Dynamic> F[kMaxExpStages + 1][2];
+    double f0[kMaxExpStages + 1][2] = {};
+  };
+  ExpTerms etd_terms[kMaxExpStages + 1];
   SymmetricEigen eigen;
 };
 
