@@ -57,4 +57,6 @@ echo "uvms run case1 --quiet: $(ir "$build_dir"/uvms run case1 --quiet --out "$w
 eskf=(--set sensors.imu.enabled=true --set estimator.type=eskf)
 echo "uvms run case1 --quiet, estimator eskf: $(ir "$build_dir"/uvms run case1 --quiet --out "$work/eskf" "${eskf[@]}") Ir"
 echo "uvms run case1 --quiet, estimator eskf with DVL and depth: $(ir "$build_dir"/uvms run case1 --quiet --out "$work/eskf_all" "${eskf[@]}" --set sensors.dvl.enabled=true --set sensors.depth.enabled=true) Ir"
+# the exponential integrator at twice RK4's default step (docs/simulation.md)
+echo "uvms run case1 --quiet, etdrk4 at h = 12.5 ms: $(ir "$build_dir"/uvms run case1 --quiet --out "$work/etd" --set integrator=etdrk4 --set step=0.0125) Ir"
 echo "uvms --version (start and exit alone): $(ir "$build_dir"/uvms --version) Ir"
