@@ -18,11 +18,14 @@ namespace {
 using namespace nb::literals;
 
 Integrator integrator_named(const std::string& name) {
+  std::string names;
   for (std::size_t i = 0; i < kIntegratorNames.size(); ++i) {
     if (name == kIntegratorNames[i]) return static_cast<Integrator>(i);
+    names += (i == 0 ? "'" : i + 1 == kIntegratorNames.size() ? " or '" : ", '");
+    names += std::string(kIntegratorNames[i]) + "'";
   }
   throw nb::value_error(
-      ("Plant.step: integrator must be 'rk4' or 'rk6', got '" + name + "'").c_str());
+      ("Plant.step: integrator must be " + names + ", got '" + name + "'").c_str());
 }
 
 }  // namespace
