@@ -216,7 +216,7 @@ double mode_matrix(const RkWorkspace& work, const Coefficient& f, bool integral,
   return f0;
 }
 
-// the mode matrices and f(0) of every coefficient of the tableau, as stage_term reads them: row
+// the mode matrices and f(0) of every coefficient of the tableau, as accumulate reads them: row
 // i's e^(c_i hA) at slot 0 and a_ij(hA) at slot j + 1 (the last row: the weights b_j), each
 // plain ([0]) and integrated ([1])
 void build_terms(RkWorkspace& work, const ExpTableau& t) {
