@@ -9,6 +9,12 @@
 
 namespace uvms::test {
 
+State reference_state(const Model& model) {
+  State s(model);
+  s.phi = model.reference_angles;
+  return s;
+}
+
 Model load_test_model(const std::string& name) {
   if (name == "paper_uvms") return default_model();
   if (name == "bluerov2_heavy_alpha5") return load_model(name);  // built in, from models/

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "uvms/model/model.hpp"
+#include "uvms/model/state.hpp"
 
 namespace uvms::test {
 
@@ -12,6 +13,9 @@ namespace uvms::test {
 /// (fossen_form(NAME, seed)); any other name loads tests/models/NAME.yaml. Throws InputError if
 /// the model is missing or invalid.
 Model load_test_model(const std::string& name);
+
+/// The model at rest in its reference configuration (the case 1 start for the paper's robot).
+State reference_state(const Model& model);
 
 /// {"paper_uvms", "single_arm_5dof", "three_arms", "bluerov2_heavy_alpha5"}: the physics tests run
 /// on each.

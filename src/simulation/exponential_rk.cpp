@@ -224,8 +224,8 @@ void build_terms(RkWorkspace& work, const ExpTableau& t) {
     const bool last = i == t.stages;
     const Coefficient* row = last ? t.b : t.a[i];
     const double c = last ? 1.0 : t.c[i];
+    auto& term = work.etd_terms[i];
     for (int integral = 0; integral < 2; ++integral) {
-      auto& term = work.etd_terms[i];
       if (c != 0.0) {
         term.f0[0][integral] =
             mode_matrix(work, exponential(c), integral == 1, term.F[0][integral]);
@@ -245,8 +245,8 @@ void build_terms(RkWorkspace& work, const ExpTableau& t) {
 bool linear_part_holds(const RkWorkspace& work, Integrator method, const State& state, double h) {
   const LinearPartKey& key = work.linear_part;
   const JointDamping& jd = work.damping;
-  if (!key.valid || key.method != method || key.h != h || key.integrals != jd.integrals ||
-      key.integral_ratio != jd.integral_ratio || key.d != jd.d) {
+  if (!key.valid || key.method != method || key.h != h || key.damping.d != jd.d ||
+      key.damping.integrals != jd.integrals || key.damping.integral_ratio != jd.integral_ratio) {
     return false;
   }
   const double limit = work.linear_part_angle;
@@ -293,9 +293,7 @@ bool prepare(Integrator method, const Model& model, Data& data, RkWorkspace& wor
   key.valid = true;
   key.method = method;
   key.h = h;
-  key.integrals = jd.integrals;
-  key.integral_ratio = jd.integral_ratio;
-  key.d = jd.d;
+  key.damping = jd;
   key.phi = state.phi;
   key.q0 = state.q0;
   ++key.builds;
@@ -316,11 +314,11 @@ void modal(RkWorkspace& work, const Eigen::Ref<const Eigen::VectorXd>& v, Eigen:
 double accumulate(const RkWorkspace& work, int row, int slot, bool integral, double coef,
                   const Eigen::VectorXd& p, const Eigen::VectorXd& s, Eigen::VectorXd& alpha,
                   Eigen::VectorXd& beta) {
-  const auto& term = work.etd_terms[row];
-  const auto& F = term.F[slot][integral ? 1 : 0];
+  const int k = integral ? 1 : 0;
+  const auto& F = work.etd_terms[row].F[slot][k];
   alpha += coef * (F.row(0).transpose().cwiseProduct(p) + F.row(2).transpose().cwiseProduct(s));
   beta += coef * (F.row(1).transpose().cwiseProduct(p) + F.row(3).transpose().cwiseProduct(s));
-  return coef * term.f0[slot][integral ? 1 : 0];
+  return coef * work.etd_terms[row].f0[slot][k];
 }
 
 // out (+ out_z) += h X (alpha, beta), X (α, β) = (W (c β − α), −√D⁺ Q α): the terms that
@@ -335,13 +333,6 @@ void finish(RkWorkspace& work, int nj, double h, const Eigen::VectorXd& alpha,
     const double r = work.sqrt_damping[j];
     if (r > 0.0) (*out_z)[j] -= h * work.p[j] / r;
   }
-}
-
-// f(0) of a coefficient
-double at_zero(const Coefficient& f) {
-  double f0 = 0.0;
-  for (int k = 0; k < 4; ++k) f0 += (f.half[k] + f.full[k]) * kInverseFactorial[k];
-  return f0;
 }
 
 }  // namespace
@@ -396,26 +387,24 @@ bool exponential_rk_step(Integrator method, const Model& model, Data& data, RkWo
       if (inner) *z_out = e0 * aux;
       y = accumulate(work, i, 0, true, h, work.etd_p[0], work.etd_s[0], alpha_y, beta_y) *
           state.zeta;
-      for (int j = 0; j < (last ? t.stages : i); ++j) {
-        const Coefficient& a = row[j];
-        if (a.zero()) continue;
-        const Eigen::VectorXd &p = work.etd_p[j + 1], &sz = work.etd_s[j + 1];
-        const double a_0 = accumulate(work, i, j + 1, false, h, p, sz, alpha, beta);
-        zeta += a_0 * work.zeta_dot[j];
-        if (inner) *z_out += a_0 * work.aux_dot[j];
-        y += accumulate(work, i, j + 1, true, h * h, p, sz, alpha_y, beta_y) * work.zeta_dot[j];
-      }
-      finish(work, nj, h, alpha, beta, zeta, z_out);
-      finish(work, nj, h, alpha_y, beta_y, y, nullptr);
     }
+    // the earlier stages' remainders (none at c = 0, which only the first stage has)
     n_q.setZero();
     if (outer_aux) n_aux.setZero();
     for (int j = 0; j < (last ? t.stages : i); ++j) {
-      const Coefficient& a = row[j];
-      if (a.zero()) continue;
-      const double a0 = h * at_zero(a);
+      if (row[j].zero()) continue;
+      const Eigen::VectorXd &p = work.etd_p[j + 1], &sz = work.etd_s[j + 1];
+      // h a_ij(0): the remainder's weight in the terms that are not in the modes
+      const double a0 = accumulate(work, i, j + 1, false, h, p, sz, alpha, beta);
+      zeta += a0 * work.zeta_dot[j];
+      if (inner) *z_out += a0 * work.aux_dot[j];
+      y += accumulate(work, i, j + 1, true, h * h, p, sz, alpha_y, beta_y) * work.zeta_dot[j];
       n_q += a0 * work.q_dot[j];
       if (outer_aux) n_aux += a0 * work.aux_dot[j];
+    }
+    if (c != 0.0) {
+      finish(work, nj, h, alpha, beta, zeta, z_out);
+      finish(work, nj, h, alpha_y, beta_y, y, nullptr);
     }
     // x = x_n + G y + the remainders' part (coefficient-wise, so the result may be the base)
     Vec3& r0 = last ? state.r0 : s.r0;

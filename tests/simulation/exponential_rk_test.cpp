@@ -12,12 +12,6 @@
 namespace uvms {
 namespace {
 
-State start(const Model& model) {
-  State s(model);
-  s.phi = model.reference_angles;
-  return s;
-}
-
 // PI velocity servos on every joint, as the plant's (K_p = 2π 10 Hz J_j with J_j the mass
 // matrix's diagonal at the start, K_i = 2π 2 Hz K_p), with the joint rates commanded; the
 // vehicle free (no base wrench)
@@ -25,7 +19,8 @@ class Servos final : public StageInputs {
  public:
   Servos(const Model& model, const Eigen::VectorXd& command) : command_(command) {
     Data data(model);
-    forward_dynamics_crba(model, data, start(model), Eigen::VectorXd::Zero(model.nv()));
+    forward_dynamics_crba(model, data, test::reference_state(model),
+                          Eigen::VectorXd::Zero(model.nv()));
     kp_ = 2.0 * M_PI * 10.0 * data.M.diagonal().tail(model.njoints());
   }
   void evaluate(double, const State& stage, const Eigen::VectorXd& aux, Eigen::VectorXd& u,
@@ -56,7 +51,7 @@ Outcome run(const Model& model, Integrator method, double h, double angle) {
   Data data(model);
   RkWorkspace work(model, model.njoints());
   work.linear_part_angle = angle;
-  State state = start(model);
+  State state = test::reference_state(model);
   Eigen::VectorXd aux = Eigen::VectorXd::Zero(model.njoints());
   Servos servos(model, Eigen::VectorXd::Constant(model.njoints(), 0.2));
   const int steps = static_cast<int>(std::lround(0.5 / h));
@@ -85,7 +80,7 @@ TEST(ExponentialRk, BuildsTheLinearPartAgainWhenTheDampingOrTheStepChanges) {
   const Model model = test::load_test_model("paper_uvms");
   Data data(model);
   RkWorkspace work(model, model.njoints());
-  State state = start(model);
+  State state = test::reference_state(model);
   Eigen::VectorXd aux = Eigen::VectorXd::Zero(model.njoints());
   Servos servos(model, Eigen::VectorXd::Zero(model.njoints()));  // nearly at rest
   auto step = [&](double h, Integrator method = Integrator::etdrk4) {

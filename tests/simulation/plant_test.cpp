@@ -14,11 +14,7 @@ namespace uvms {
 namespace {
 
 // the default robot at the case 1 start (its reference configuration), at rest
-State case1_start(const Model& model) {
-  State s(model);
-  s.phi = model.reference_angles;
-  return s;
-}
+State case1_start(const Model& model) { return test::reference_state(model); }
 
 SensorSettings ideal_sensors() {
   SensorSettings s;

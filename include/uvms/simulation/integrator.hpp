@@ -79,14 +79,11 @@ class StageInputs {
 
 /// What the exponential methods' linear part in an RkWorkspace was built for (exponential_rk.cpp).
 struct LinearPartKey {
-  explicit LinearPartKey(int njoints = 0)
-      : d(Eigen::VectorXd::Zero(njoints)), phi(Eigen::VectorXd::Zero(njoints)) {}
+  explicit LinearPartKey(int njoints = 0) : damping(njoints), phi(Eigen::VectorXd::Zero(njoints)) {}
   bool valid = false;  ///< false: the next exponential step builds it
   Integrator method = Integrator::etdrk4;
   double h = 0.0;
-  bool integrals = false;
-  double integral_ratio = 0.0;
-  Eigen::VectorXd d;                                       ///< JointDamping::d
+  JointDamping damping;                                    ///< as the inputs declared it
   Eigen::VectorXd phi;                                     ///< the joint angles, rad
   Eigen::Quaterniond q0 = Eigen::Quaterniond::Identity();  ///< the vehicle's attitude
   long builds = 0;                                         ///< how many times it was built
